@@ -299,6 +299,13 @@ def params_from_mapping(data: Mapping[str, object], source: str = "winder parame
         raise ValueError(f"{source}: {error}") from None
 
 
+def params_mapping(params: WinderParams) -> dict[str, object]:
+    """The parameter set as the flat mapping `params_from_mapping` reads (options left
+    unset are left out)."""
+    return {f.name: getattr(params, f.name) for f in fields(WinderParams)
+            if getattr(params, f.name) is not None}
+
+
 def load_params(path: str | Path = DEFAULT_PARAMS_PATH) -> WinderParams:
     """Read a winder parameter set from a TOML file of top-level `symbol = number` lines."""
     path = Path(path)

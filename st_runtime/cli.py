@@ -202,6 +202,18 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print(program.module.source, end="")
         return 0
     status = 0
+    scenario = None
+    verdict = None          # the default scenario's pass/fail line, printed last
+    if project is not None and project.scenario and args.duration is None and not args.realtime \
+            and program.timing is not None:
+        from .scenario import ScenarioError, load_scenario
+
+        try:
+            scenario = load_scenario(project.scenario)
+        except ScenarioError as exc:
+            print(exc, file=sys.stderr)
+            return 1
+        scenario.apply_to_project(project)
     try:
         machine = _machine(program, project, args)
     except ProjectError as exc:
@@ -229,9 +241,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
                           f"{', '.join(t.name for t in scheduler.tasks)})", file=sys.stderr)
                     return 2
                 task.watchdog_ns, task.watchdog_sensitivity = limit, sensitivity
-            if project is not None and project.scenario and args.duration is None \
-                    and not args.realtime:
-                status = _run_default_scenario(project, machine)
+            if scenario is not None:
+                status, verdict = _run_default_scenario(scenario, machine)
             else:
                 machine.run(duration, realtime=args.realtime, speed=args.speed)
         else:
@@ -255,6 +266,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print(_task_table(scheduler, args.realtime), file=sys.stderr)
         if args.stats_json:
             _write_stats(args.stats_json, scheduler)
+    if verdict is not None:
+        print(verdict, file=sys.stderr)
     if args.dump_json:
         print(json.dumps(program.dump()))
     elif status == 0 and scheduler is None:
@@ -263,23 +276,22 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return status
 
 
-def _run_default_scenario(project, machine) -> int:
-    """`stplc run DIR` of a project that names a scenario: run it on the machine (with the
-    run's trace), print its failures and a pass/fail line; exit status 1 if it failed."""
-    from .scenario import ScenarioError, bind_scenario, load_scenario, run_bound
+def _run_default_scenario(scenario, machine) -> tuple[int, str]:
+    """`stplc run DIR` of a project that names a scenario: run the loaded scenario on the
+    machine (with the run's trace) and print its failures. Returns the exit status (1 if
+    it failed) and the pass/fail line, which the run prints last, after the task table."""
+    from .scenario import ScenarioError, bind_scenario, run_bound
 
     try:
-        bound = bind_scenario(load_scenario(project.scenario), machine)
+        bound = bind_scenario(scenario, machine)
     except ScenarioError as exc:
-        print(exc, file=sys.stderr)
-        return 1
+        return 1, str(exc)
     result = run_bound(*bound)
     for failure in result.failures:
         print(f"  {failure}", file=sys.stderr)
     verdict = "passed" if result.passed else f"failed ({len(result.failures)} expectations)"
-    print(f"scenario '{result.name}' ({project.scenario}): {verdict}, "
-          f"{result.duration_s:g} s of virtual time", file=sys.stderr)
-    return 0 if result.passed else 1
+    return (0 if result.passed else 1), (f"scenario '{result.name}' ({scenario.path}): "
+                                         f"{verdict}, {result.duration_s:g} s of virtual time")
 
 
 def _task_table(scheduler, realtime: bool) -> str:

@@ -41,10 +41,11 @@ class PlantCoupling:
 
 class SpeedReference:
     """The S-curve generator as a source of a plant input (the paper's v2ref), commanded
-    through the I/O image as the operator's desk commands it: a run bit and an emergency
-    stop bit (read at each plant step), and the target speed."""
+    through the I/O image as a drive is: a run bit and an emergency stop bit (read at each
+    plant step), and the target speed, a fixed number or an analog channel (an
+    `AnalogOutput` the PLC writes its speed setpoint to)."""
 
-    def __init__(self, scurve: Any, signal: str, run_address: str, target: float,
+    def __init__(self, scurve: Any, signal: str, run_address: str, target: Any,
                  estop_address: Optional[str] = None, estop_when: bool = True):
         self.scurve = scurve
         self.signal = signal
@@ -58,7 +59,8 @@ class SpeedReference:
         run = bool(field.read_address(self.run_address))
         estop = self.estop_address is not None and \
             bool(field.read_address(self.estop_address)) == self.estop_when
-        self.scurve.command(run, self.target, estop)
+        target = self.target if isinstance(self.target, float) else self.target.read(field)
+        self.scurve.command(run, target, estop)
         return {self.signal: self.scurve.step(dt)}
 
 

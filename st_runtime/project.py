@@ -152,7 +152,11 @@ def _duration(path: Path, table: str, key: str, text: Any) -> int:
 def _plant(path: Path, table: dict) -> dict[str, Any]:
     if not table:
         return {}
-    _only(path, table, "plant", {"model", "params", "task", "substeps", "initial", "inputs"})
+    _only(path, table, "plant", {"model", "params", "parameters", "task", "substeps", "initial",
+                                 "inputs"})
+    if not isinstance(table.get("parameters", {}), dict):
+        raise ProjectError(f"{path}: error: [plant] parameters must be a table of "
+                           "parameter = value (changes to the params file's set)")
     model = table.get("model")
     if model not in PLANT_MODELS:
         raise ProjectError(f"{path}: error: [plant] model must be one of {', '.join(PLANT_MODELS)}")
@@ -190,6 +194,15 @@ def _coupling(project: Project, program: Any) -> Any:
         params = W.load_params(settings["params"]) if "params" in settings else W.load_params()
     except ValueError as exc:
         raise ProjectError(f"{path}: error: [plant] params: {exc}") from None
+    changes = settings.get("parameters", {})
+    if changes:
+        # This machine's (or this trial's) changes to the parameter set, the model options
+        # (brake_model, build_down) included: the whole set is validated again.
+        try:
+            params = W.params_from_mapping({**W.params_mapping(params), **changes},
+                                           source="[plant] parameters")
+        except ValueError as exc:
+            raise ProjectError(f"{path}: error: {exc}") from None
     plant = W.Winder(params)
     x0 = plant.initial_state()
     for name, value in settings.get("initial", {}).items():
@@ -246,7 +259,10 @@ def _coupling(project: Project, program: Any) -> Any:
     dt = task.interval_ns / 1e9
     reports = [stability_report(plant, plant.initial_state(), u, dt)]
     top = W.steady_state(params, params.v2_max, 800.0)
-    reports.append(stability_report(plant, plant.state_vector(top.states()), top.inputs(), dt))
+    # States the steady state does not give (the radius, with build-down) keep their
+    # initial values.
+    at_top = {**dict(zip(plant.states, plant.initial_state())), **top.states()}
+    reports.append(stability_report(plant, plant.state_vector(at_top), top.inputs(), dt))
     needed = max(r.suggested_substeps for r in reports)
     warnings = []
     if substeps == "auto":
@@ -285,9 +301,24 @@ def _speed_reference(project: Project, plant: Any, params: Any, program: Any) ->
         except (TypeError, ValueError) as exc:
             raise ProjectError(f"{path}: error: [speed_reference] {key}: {exc}") from None
     target = table.get("target", params.v2_max)
-    if not isinstance(target, (int, float)) or not 0 <= target <= params.v2_max:
+    if isinstance(target, dict):
+        # The drive's speed setpoint input, written by the PLC through an analog output.
+        from .io import AnalogOutput
+
+        _only(path, target, "speed_reference.target", {"address", "range", "raw", "type"})
+        try:
+            target = AnalogOutput(signal="target", **_channel_arguments(target))
+            program.image.field.read_address(target.address)
+        except (TypeError, ValueError, KeyError) as exc:
+            raise ProjectError(f"{path}: error: [speed_reference] target: {exc}") from None
+    elif isinstance(target, bool) or not isinstance(target, (int, float)) \
+            or not 0 <= target <= params.v2_max:
         raise ProjectError(f"{path}: error: [speed_reference] target must be a speed between 0 "
-                           f"and v2_max = {params.v2_max} m/s")
+                           f"and v2_max = {params.v2_max} m/s, or the analog output of the "
+                           "speed setpoint: { address = \"%QW2\", range = [0.0, 50.0], "
+                           "raw = [0, 32767] }")
+    else:
+        target = float(target)
     for key in ("run", "estop"):
         if key in table:
             try:
@@ -297,7 +328,7 @@ def _speed_reference(project: Project, plant: Any, params: Any, program: Any) ->
     if "run" not in table:
         raise ProjectError(f"{path}: error: [speed_reference] run must give the address of "
                            "the run command bit (e.g. \"%IX0.1\")")
-    return SpeedReference(SCurve(*limits), signal, table["run"], float(target),
+    return SpeedReference(SCurve(*limits), signal, table["run"], target,
                           table.get("estop"), bool(table.get("estop_when", True)))
 
 

@@ -9,6 +9,9 @@ A scenario is a TOML file, usually under a project's `scenarios/` directory:
     sample = "T#10ms"                   # sampling period of actions and expectations
                                         # (default: the plant task's period; a multiple of it)
     record = ["plant.v2"]               # extra signals for the CSV trace (optional)
+    plant_parameters = { brake_model = "friction", R1 = 0.6, J1 = 750.0 }
+                                        # this trial's plant: changes to the project's
+                                        # parameter set, model options included (optional)
 
     [[action]]                          # the operator's / HMI's actions, in time order
     at = "T#0s"
@@ -196,6 +199,14 @@ class Scenario:
     actions: list[Action]
     expectations: list[Expectation]
     record: list[str] = field(default_factory=list)
+    plant_parameters: dict[str, Any] = field(default_factory=dict)   # this trial's plant
+
+    def apply_to_project(self, project: Any) -> None:
+        """Make `project` build its plant for this trial (call before `project.coupling`):
+        `plant_parameters` are merged over the project's `[plant] parameters`."""
+        if self.plant_parameters:
+            project.plant["parameters"] = {**project.plant.get("parameters", {}),
+                                           **self.plant_parameters}
 
     def signals(self) -> list[str]:
         """Every signal the expectations need (then the extra `record` ones), once each."""
@@ -228,11 +239,13 @@ class ScenarioResult:
     duration_s: float                    # virtual time run
     trace_path: Optional[Path] = None    # the recorded signals, written on failure
     host_s: float = 0.0                  # wall time the run took
+    times: list[float] = field(default_factory=list)               # the sample times, s
+    samples: dict[str, list[float]] = field(default_factory=dict)  # signal -> samples
 
 
 # ==================================================================== loading
 
-_SCENARIO_KEYS = {"name", "duration", "sample", "record"}
+_SCENARIO_KEYS = {"name", "duration", "sample", "record", "plant_parameters"}
 _ACTION_KEYS = {"at", "set", "ramp", "force", "unforce", "plant", "parameters", "channel"}
 _CHANNEL_FAULTS = {"noise_std", "delay", "lost"}
 _KIND_KEYS = {
@@ -283,6 +296,10 @@ def load_scenario(path: str | Path) -> Scenario:
     if not isinstance(record, list) or not all(isinstance(r, str) for r in record):
         raise fail("[scenario]", "record must be a list of signal names")
 
+    plant_parameters = head.get("plant_parameters", {})
+    if not isinstance(plant_parameters, dict):
+        raise fail("[scenario]", "plant_parameters must be a table of parameter = value")
+
     actions = [_action(i, entry, duration, fail)
                for i, entry in enumerate(_entries(data, "action", fail), start=1)]
     for previous, action in zip(actions, actions[1:]):
@@ -294,7 +311,8 @@ def load_scenario(path: str | Path) -> Scenario:
                     for i, entry in enumerate(_entries(data, "expect", fail), start=1)]
     if not expectations:
         raise fail("[[expect]]", "the scenario has no expectations")
-    return Scenario(path, name, duration, sample, actions, expectations, list(record))
+    return Scenario(path, name, duration, sample, actions, expectations, list(record),
+                    dict(plant_parameters))
 
 
 def _entries(data: dict, key: str, fail: Callable) -> list[dict]:
@@ -656,10 +674,10 @@ class _Binding:
             raise self.fail(where, f"{key}: no program instance '{instance}' (instances: "
                             f"{', '.join(self.program.instances)}, GLOBALS)") from None
         try:
-            symbol = view._symbol(name)
+            var_type = view.type_of(name)
         except KeyError:
             raise self.fail(where, f"{key}: '{instance}' has no variable '{name}'") from None
-        return view, name, symbol.type
+        return view, name, var_type
 
     def _convert(self, var_type: Any, value: Any, what: str, where: str) -> Any:
         s = T.strip(var_type)
@@ -870,9 +888,13 @@ def prepare_scenario(path: str | Path, project_dir: Optional[str | Path] = None,
                             "scenario runs on)")
     try:
         project = load_project(project_file)
+        scenario.apply_to_project(project)
         program = load(project.sources, timing="virtual", profile=project.cpu)
         machine = Machine(program, project.coupling(program))
     except ProjectError as exc:
+        reason = str(exc).partition(": error: [plant] parameters: ")[2]
+        if scenario.plant_parameters and reason:
+            raise ScenarioError(f"{path}: error: [scenario] plant_parameters: {reason}") from None
         raise ScenarioError(str(exc)) from None
     except LoadError as exc:
         first = exc.diagnostics[0] if exc.diagnostics else None
@@ -998,7 +1020,8 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
                                 f"{label}: the run ended at t = {_t(fault_ns / 1e9)} s with "
                                 f"{fault.render()}"))
     result = ScenarioResult(scenario.name, scenario.path, not failures, failures,
-                            (times[-1] if times else 0.0), host_s=host_s)
+                            (times[-1] if times else 0.0), host_s=host_s, times=times,
+                            samples=values)
     if failures:
         result.trace_path = _write_trace(scenario, trace_dir, times, values)
     return result

@@ -55,7 +55,7 @@ def test_the_d_a_holds_between_regulator_writes_and_the_a_d_is_sampled(tmp_path)
     project = tmp_path / "proj"
     shutil.copytree(WINDER, project)
     text = (project / "stplc.toml").read_text()
-    (project / "stplc.toml").write_text(text.replace('"Regulator.aqEPVoltage", ', '"Regulator.aiTensionRaw", '))
+    (project / "stplc.toml").write_text(text.replace('"GLOBALS.hmiEPVoltage", ', '"Regulator.aiTensionRaw", '))
     trace = tmp_path / "t.csv"
     r = stplc("run", str(project), "--duration", "1s", "--trace", str(trace))
     assert r.returncode == 0, r.stderr
@@ -139,11 +139,11 @@ def test_the_st_regulator_holds_the_simulated_web_at_its_setpoint():
     desk = program.image.field
     desk.set_input("%IX8.0", True)      # AUTO allowed
     desk.set_input("%IX8.2", True)      # E-stop circuit healthy
-    machine.run(2_000_000_000)          # leave the power-up E-stop at standstill
-    desk.set_input("%IX8.1", True)      # run: the S-curve accelerates the windup
-    machine.run(100_000_000_000)
+    machine.run(10_000_000_000)         # leave the power-up E-stop, brake to its hold
     g = program.instance("GLOBALS")
-    assert g.dump()["gMachineState"] == "Running" and g.dump()["gRegulatorMode"] == "Auto"
+    g.write("hmiRun", True)             # run pressed: the S-curve accelerates the windup
+    machine.run(100_000_000_000)
+    assert g.dump()["hmiMachineState"] == "Running" and g.dump()["hmiRegulatorMode"] == "Auto"
     assert abs(machine.plant_values["v2"] - 25.0) < 0.2
     assert abs(machine.plant_values["t1"] - 800.0) < 10.0      # the setpoint, N
     assert 2.9 < machine.plant_inputs["V"] < 3.2                 # the steady-state E/P voltage
@@ -154,9 +154,9 @@ def test_hmi_variables_must_exist_and_a_link_delay_is_a_pure_delay(tmp_path):
     shutil.copytree(WINDER, project)
     path = project / "stplc.toml"
     text = path.read_text()
-    path.write_text(text.replace('"Regulator.tensionSetpoint"', '"Regulator.tensionSetpnt"'))
+    path.write_text(text.replace('"GLOBALS.hmiTensionSetpoint"', '"GLOBALS.hmiTensionSetpnt"'))
     r = stplc("run", str(project), "--duration", "50ms")
-    assert r.returncode == 1 and "[hmi] variables" in r.stderr and "tensionSetpnt" in r.stderr
+    assert r.returncode == 1 and "[hmi] variables" in r.stderr and "hmiTensionSetpnt" in r.stderr
     # The E/P command over a link 3 plant steps long: the plant sees it 30 ms later.
     path.write_text(text.replace('signal = "V"              # E/P voltage, V',
                                  'signal = "V"              # E/P voltage, V\ndelay = 3'))

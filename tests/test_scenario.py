@@ -58,7 +58,7 @@ high = 9.0
 
 [[expect]]
 kind = "settles"
-signal = "GLOBALS.gMachineState"
+signal = "GLOBALS.hmiMachineState"
 equals = "Running"
 after = "T#1s"
 within = "T#1s"
@@ -94,7 +94,7 @@ def test_every_violated_expectation_is_reported_with_its_time_and_value(tmp_path
     assert "never eng.%QW0 <= 9" in str(never)
     settles = by_kind["settles"]
     assert settles.time_s == 2.0 and settles.value == 4       # EStop, 2 s = after + within
-    assert "GLOBALS.gMachineState = Running" in str(settles)
+    assert "GLOBALS.hmiMachineState = Running" in str(settles)
     eventually = by_kind["eventually"]
     assert eventually.value < 1.0 and "never reached the band" in str(eventually)
     step = by_kind["max_step"]
@@ -107,7 +107,7 @@ def test_every_violated_expectation_is_reported_with_its_time_and_value(tmp_path
     assert result.trace_path == tmp_path / "out" / "s.csv"
     with open(result.trace_path, newline="") as f:
         rows = list(csv.reader(f))
-    assert rows[0] == ["time", "plant.V", "eng.%QW0", "GLOBALS.gMachineState", "plant.v2"]
+    assert rows[0] == ["time", "plant.V", "eng.%QW0", "GLOBALS.hmiMachineState", "plant.v2"]
     assert len(rows) == 1 + 501 and float(rows[-1][0]) == 5.0
 
 
@@ -127,11 +127,11 @@ GOOD_EXPECT = '[[expect]]\nkind = "no_fault"\n'
 
 
 @pytest.mark.parametrize("body, where, reason", [
-    ('[[action]]\nat = "T#0s"\nset = { "Regulator.tensionSetpnt" = 1.0 }\n' + GOOD_EXPECT,
-     "[[action]] #1", "'Regulator' has no variable 'tensionSetpnt'"),
-    ('[[action]]\nat = "T#0s"\nset = { "Regulator.modeRequest" = "Automatic" }\n' + GOOD_EXPECT,
+    ('[[action]]\nat = "T#0s"\nset = { "GLOBALS.hmiTensionSetpnt" = 1.0 }\n' + GOOD_EXPECT,
+     "[[action]] #1", "'GLOBALS' has no variable 'hmiTensionSetpnt'"),
+    ('[[action]]\nat = "T#0s"\nset = { "GLOBALS.hmiModeRequest" = "Automatic" }\n' + GOOD_EXPECT,
      "[[action]] #1", "'Automatic' is not a value of E_RegulatorMode"),
-    ('[[action]]\nat = "T#2x"\nset = { "%IX8.1" = true }\n' + GOOD_EXPECT,
+    ('[[action]]\nat = "T#2x"\nset = { "GLOBALS.hmiRun" = true }\n' + GOOD_EXPECT,
      "[[action]] #1", "at = 'T#2x' is not a duration"),
     (GOOD_EXPECT + '[[expect]]\nkind = "within"\nsignal = "plant.t1"\nlow = 0.0\nhigh = 1.0\n'
      'form = "T#0s"\n', "[[expect]] #2 (within)", "unknown key 'form'"),
@@ -171,7 +171,7 @@ at = "T#300ms"
 unforce = ["%IW0"]
 [[expect]]
 kind = "within"
-signal = "GLOBALS.gTension"
+signal = "GLOBALS.hmiTension"
 low = 999.0
 high = 1001.0
 from = "T#150ms"
@@ -184,61 +184,6 @@ high = 8000.0
 from = "T#310ms"
 [[expect]]
 kind = "no_fault"
-''')
-    result = run_scenario(path, project_dir=WINDER, trace_dir=tmp_path)
-    assert result.passed, "\n".join(map(str, result.failures))
-
-
-# Runs the regulator does NOT pass (found while writing the shipped scenarios). They are
-# kept as strict xfails: when the regulator is fixed, these start passing and must move
-# to programs/winder/scenarios/.
-START = '''
-[[action]]
-at = "T#0s"
-set = { "%IX8.0" = true }
-[[action]]
-at = "T#500ms"
-set = { "%IX8.2" = true }
-'''
-
-
-@pytest.mark.xfail(strict=True, reason="a start within ~8 s of an E-stop release finds the "
-                   "brake still near 8.5 V: the tension passes the load cell's 2000 N range, "
-                   "the sensor fault latches and MANUAL is forced")
-def test_known_weakness_quick_restart_after_estop(tmp_path):
-    path = write(tmp_path, '[scenario]\nduration = "T#12s"\n' + START + '''
-[[action]]
-at = "T#2s"
-set = { "%IX8.1" = true }
-[[expect]]
-kind = "never"
-signal = "plant.t1"
-high = 2000.0
-[[expect]]
-kind = "within"
-signal = "GLOBALS.gRegulatorMode"
-equals = "Auto"
-''')
-    result = run_scenario(path, project_dir=WINDER, trace_dir=tmp_path)
-    assert result.passed, "\n".join(map(str, result.failures))
-
-
-@pytest.mark.xfail(strict=True, reason="at the start of a normal stop the tension collapses "
-                   "(to about -83 N at 103.7 s): the web goes slack before the regulator "
-                   "saturates the brake")
-def test_known_weakness_web_goes_slack_when_a_normal_stop_starts(tmp_path):
-    path = write(tmp_path, '[scenario]\nduration = "T#106s"\nsample = "T#50ms"\n' + START + '''
-[[action]]
-at = "T#10s"
-set = { "%IX8.1" = true }
-[[action]]
-at = "T#100s"
-set = { "%IX8.1" = false }
-[[expect]]
-kind = "never"
-signal = "plant.t1"
-low = 0.0
-from = "T#100s"
 ''')
     result = run_scenario(path, project_dir=WINDER, trace_dir=tmp_path)
     assert result.passed, "\n".join(map(str, result.failures))

@@ -135,11 +135,10 @@ from = "T#2s"
 @pytest.fixture
 def project_copy(tmp_path) -> Path:
     target = tmp_path / "winder"
-    shutil.copytree(WINDER, target, ignore=shutil.ignore_patterns("scenarios"))
+    shutil.copytree(WINDER, target, ignore=shutil.ignore_patterns("scenarios", "paper_method"))
     (target / "scenarios").mkdir()
     project_file = target / "stplc.toml"     # without the default scenario left behind
-    project_file.write_text(project_file.read_text().replace(
-        'scenario = "scenarios/accelerate.toml"\n', ""))
+    project_file.write_text(re.sub(r'(?m)^scenario = ".*"\n', "", project_file.read_text()))
     return target
 
 
@@ -321,13 +320,18 @@ def test_stplc_run_of_the_winder_runs_its_default_scenario(tmp_path):
     trace = tmp_path / "run.csv"
     done = stplc("run", "programs/winder", "--trace", str(trace))
     assert done.returncode == 0, done.stderr
-    assert ("scenario 'accelerate to top speed' (programs/winder/scenarios/accelerate.toml): "
-            "passed, 150 s of virtual time") in done.stderr
-    assert "task statistics" in done.stderr
+    lines = done.stderr.splitlines()
+    assert lines[-1] == ("scenario 'production run: accelerate, steady state, normal stop' "
+                         "(programs/winder/scenarios/production_run.toml): passed, 200 s of "
+                         "virtual time")       # last, after the task statistics
+    table = lines.index("task statistics (modelled times in µs)")
+    assert [line.split()[0] for line in lines[table + 2:-1]] == ["Interrupt", "Control", "MainTask"]
     from st_runtime.trace import read_trace
     columns = read_trace(str(trace))
-    assert columns["time"][-1] == pytest.approx(150.0, abs=0.011)
-    assert columns["plant.v2"][-1] == pytest.approx(25.0, abs=0.3)   # the scenario's actions ran
+    assert columns["time"][-1] == pytest.approx(200.0, abs=0.011)
+    top_speed = [v for t, v in zip(columns["time"], columns["plant.v2"]) if 100 <= t <= 130]
+    assert min(top_speed) > 24.9                     # the scenario's actions ran: run ...
+    assert abs(columns["plant.v2"][-1]) < 0.7        # ... and stop
 
 
 def test_a_failing_default_scenario_fails_the_run(project_copy):

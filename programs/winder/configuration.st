@@ -9,6 +9,9 @@
 
     Control (50 ms = N * Ts, N = 5) runs the tension regulator. It is preempted by the
     interrupt, as in the paper's figure 2.
+
+    MainTask (20 ms, lowest priority) runs the HMI and mode logic, the paper's main
+    program; both other tasks preempt it.
 *)
 
 PROGRAM SimulationTick
@@ -43,8 +46,10 @@ CONFIGURATION Winder
     RESOURCE PLC ON CPU
         TASK Interrupt (INTERVAL := T#10ms, PRIORITY := 0);
         TASK Control (INTERVAL := T#50ms, PRIORITY := 1);
+        TASK MainTask (INTERVAL := T#20ms, PRIORITY := 2);
 
         PROGRAM Simulation WITH Interrupt : SimulationTick;
         PROGRAM Regulator WITH Control : TensionControl;
+        PROGRAM Machine WITH MainTask : MachineControl;
     END_RESOURCE
 END_CONFIGURATION

@@ -39,25 +39,36 @@ TYPE E_RegulatorMode :
 );
 END_TYPE
 
-(* Status for the HMI. Written only by TensionControl; the HMI and other tasks read them. *)
-VAR_GLOBAL
-    gMachineState         : E_MachineState;   (* present machine state *)
-    gRegulatorMode        : E_RegulatorMode;  (* mode in effect (not the request) *)
-    gTension              : REAL;             (* N, measured web tension t1 *)
-    gTensionSetpointRamp  : REAL;             (* N, ramped setpoint the PI regulates to *)
-    gWindupSpeed          : REAL;             (* m/s, measured windup surface speed v2 *)
-    gBrakePressure        : REAL;             (* kPa, measured brake airbag pressure p *)
-    gEPVoltage            : REAL;             (* V, E/P command V sent to the D/A *)
-    gTensionDeviation     : BOOL;             (* alarm: tension off setpoint too long *)
-    gTensionSensorFault   : BOOL;             (* alarm: load cell signal out of range *)
-    gSpeedSensorFault     : BOOL;             (* alarm: speed signal out of range *)
-    gPressureSensorFault  : BOOL;             (* alarm: pressure signal out of range *)
+(* The scaling of the field signals, in one place. Each range is the engineering value
+   at the converter's full scale (0..32767 counts = 0..range); the plant's channel tables
+   (stplc.toml) model the same transmitters. *)
+VAR_GLOBAL CONSTANT
+    RAW_FULL_SCALE  : INT := 32767;   (* counts at the top of every analog range *)
+    TENSION_RANGE   : REAL := 2000.0; (* N at full scale of the load cell (%IW0) *)
+    SPEED_RANGE     : REAL := 50.0;   (* m/s at full scale of the speed signals (%IW2,
+                                         %IW6) and of the speed setpoint to the drive (%QW2) *)
+    PRESSURE_RANGE  : REAL := 600.0;  (* kPa at full scale of the pressure transmitter (%IW4) *)
+    EP_VOLTAGE_MAX  : REAL := 10.0;   (* V at full scale of the E/P input (%QW0) *)
+    (* Limits of the operator's and the engineering screen's settings (MachineControl). *)
+    TENSION_SP_MAX  : REAL := 1800.0; (* N, highest setpoint, kept below load cell full scale *)
+    SPEED_SP_MAX    : REAL := 25.0;   (* m/s, the winder's top speed *)
+    KP_MAX          : REAL := 0.1;    (* V/N, guards against a mistyped gain *)
+    KI_MAX          : REAL := 10.0;   (* 1/s, Ki * Ts = 0.5 at 50 ms: beyond this the
+                                         difference equation no longer approximates the PI *)
+    DECEL_STEP_MAX  : REAL := 5.0;    (* V, half the E/P range *)
+    (* The Control task interval. FB_TensionControl integrates with it, so it must equal
+       the INTERVAL of the task that runs the regulator (configuration.st). *)
+    CONTROL_PERIOD  : TIME := T#50ms;
 END_VAR
 
-(* The Control task interval. TensionControl integrates with it, so it must equal the
-   INTERVAL of the task the program is bound to (configuration.st). *)
-VAR_GLOBAL CONSTANT
-    CONTROL_PERIOD : TIME := T#50ms;
+(* Signals between the main task (MachineControl) and the Control task (TensionControl).
+   Each has one writer. *)
+VAR_GLOBAL
+    gDriveRun      : BOOL;            (* run command given to the drive (MachineControl) *)
+    gDriveEnable   : BOOL;            (* enable given to the drive; FALSE = quick stop
+                                         (MachineControl) *)
+    gManualMode    : BOOL;            (* MANUAL chosen by the mode logic (MachineControl) *)
+    gStartPermitted : BOOL;           (* the regulator is ready for a start (TensionControl) *)
 END_VAR
 
 
@@ -256,53 +267,46 @@ END_VAR
 END_FUNCTION_BLOCK
 
 
-(* ======================================================================================
-   TensionControl: the unwind tension regulator program (Control task, 50 ms).
-   ====================================================================================== *)
-PROGRAM TensionControl
-VAR
-    (* ---- field I/O ---- *)
-    aiTensionRaw   AT %IW0   : INT;   (* load cell amplifier, 0..32767 = 0..2000 N *)
-    aiSpeedRaw     AT %IW2   : INT;   (* windup surface speed, 0..32767 = 0..50 m/s *)
-    aiPressureRaw  AT %IW4   : INT;   (* brake airbag pressure, 0..32767 = 0..600 kPa *)
-    diAutoSelect   AT %IX8.0 : BOOL;  (* desk selector, TRUE = AUTO allowed *)
-    diRun          AT %IX8.1 : BOOL;  (* run command from the drive system, TRUE = run *)
-    diEStopOk      AT %IX8.2 : BOOL;  (* E-stop circuit healthy. Normally closed, so a
-                                         pressed button or a broken wire both read FALSE
-                                         = emergency stop *)
-    aqEPVoltage    AT %QW0   : INT;   (* E/P transducer command, 0..32767 = 0..10 V *)
 
-    (* ---- HMI commands (written by the HMI) ---- *)
-    modeRequest    : E_RegulatorMode := E_RegulatorMode.Auto; (* operator's mode choice *)
-    manualVoltage  : REAL;            (* V, E/P voltage in MANUAL *)
+
+(* ======================================================================================
+   FB_TensionControl: the unwind tension regulator, from converter counts to converter
+   counts: signal processing, machine state, setpoint ramp, standstill hold, E-stop,
+   PI, deviation alarm, and the displays of the HMI.
+
+   It is a function block, not the program itself, so the same code runs in both
+   configurations of the project: on the machine's I/O (TensionControl, Control task,
+   configuration.st) and inside the timed interrupt next to the ST simulation of the
+   winder, called every N interrupts (paper_method/, the paper's figure 7b).
+   ====================================================================================== *)
+FUNCTION_BLOCK FB_TensionControl
+VAR_INPUT
+    tensionRaw     : INT;             (* load cell amplifier, counts (0..2000 N) *)
+    speedRaw       : INT;             (* windup surface speed, counts (0..50 m/s) *)
+    pressureRaw    : INT;             (* brake airbag pressure, counts (0..600 kPa) *)
+    speedRefRaw    : INT;             (* the drive's speed reference, counts (0..50 m/s) *)
+    eStop          : BOOL;            (* TRUE: emergency stop (circuit open or HMI) *)
+    runCommand     : BOOL;            (* TRUE: the drive is commanded to run *)
+    manualMode     : BOOL;            (* TRUE: MANUAL chosen by the mode logic *)
 END_VAR
-VAR RETAIN
-    (* ---- HMI parameters (written by the HMI, kept over a power cycle) ---- *)
-    tensionSetpoint   : REAL := 800.0;   (* N, operator's tension setpoint *)
-    tensionRampRate   : REAL := 100.0;   (* N/s, setpoint ramp *)
-    tensionKp         : REAL := 0.001;   (* V/N, paper: 0.001 simulated, 0.0045 final *)
-    tensionKi         : REAL := 2.0;     (* 1/s, paper: 2 simulated, 4 final *)
-    manualTrack       : BOOL := TRUE;    (* MANUAL starts from the present output *)
-    decelStep         : REAL := 0.5;     (* V, brake step during deceleration *)
-    decelRampRate     : REAL := 0.5;     (* V/s, ramp of the deceleration step *)
-    standstillVoltage : REAL := 2.0;     (* V, brake hold at standstill *)
-    holdRampRate      : REAL := 1.0;     (* V/s, ramp to the standstill voltage *)
-    deviationLimit    : REAL := 150.0;   (* N, tension error that counts as a deviation *)
-    deviationDelay    : TIME := T#5s;    (* how long a deviation must last to alarm *)
+VAR_OUTPUT
+    epVoltageRaw   : INT;             (* E/P transducer command, counts (0..10 V) *)
+    startPermitted : BOOL;            (* at standstill with the brake at its hold voltage *)
 END_VAR
 VAR
     (* ---- signal processing ---- *)
     aiTension      : FB_AnalogIn;
     aiSpeed        : FB_AnalogIn;
     aiPressure     : FB_AnalogIn;
+    aiSpeedRef     : FB_AnalogIn;
     aoEP           : FB_AnalogOut;
     tensionFaultDelay : TON;          (* debounces the load cell fault *)
-    speedLast      : REAL;            (* m/s, windup speed of the previous scan *)
+    speedLast      : REAL;            (* m/s, windup speed of the previous call *)
     windupAccel    : REAL;            (* m/s2, filtered windup acceleration *)
-    initDone       : BOOL;            (* first scan handled *)
+    initDone       : BOOL;            (* first call handled *)
 
     (* ---- regulation ---- *)
-    faultManual    : BOOL;            (* MANUAL forced by a load cell fault, latched *)
+    machineState   : E_MachineState := E_MachineState.EStop; (* power-up: E-stop *)
     manualSelected : BOOL;            (* MANUAL in effect *)
     regulating     : BOOL;            (* PI in AUTO and the web moving *)
     holdActive     : BOOL;            (* output held at the standstill voltage *)
@@ -313,22 +317,14 @@ VAR
     deviationTimer : TON;
 END_VAR
 VAR_TEMP
-    ts             : REAL;            (* s, this task's period *)
+    ts             : REAL;            (* s, the call period *)
 END_VAR
 VAR CONSTANT
-    TENSION_RANGE   : REAL := 2000.0; (* N at full scale of the load cell *)
-    SPEED_RANGE     : REAL := 50.0;   (* m/s at full scale of the speed signal *)
-    PRESSURE_RANGE  : REAL := 600.0;  (* kPa at full scale of the pressure transmitter *)
-    EP_VOLTAGE_MAX  : REAL := 10.0;   (* V at full scale of the E/P input *)
     (* Emergency stop: full brake. The unwind parent roll weighs tonnes and spins freely;
        if it is not braked hard it overruns the stopping windup and throws slack paper
        into the machine. Stopping the roll matters more than the web, which may break. *)
     ESTOP_VOLTAGE   : REAL := 10.0;   (* V, full airbag pressure *)
-    TENSION_SP_MAX  : REAL := 1800.0; (* N, highest setpoint, kept below load cell full scale *)
-    KP_MAX          : REAL := 0.1;    (* V/N, guards against a mistyped gain *)
-    KI_MAX          : REAL := 10.0;   (* 1/s, Ki * Ts = 0.5 at 50 ms: beyond this the
-                                         difference equation no longer approximates the PI *)
-    DECEL_STEP_MAX  : REAL := 5.0;    (* V, half the E/P range *)
+    HOLD_REACHED    : REAL := 0.05;   (* V, the hold ramp has arrived within this *)
     ZERO_SPEED      : REAL := 0.1;    (* m/s, below this the web is at standstill *)
     MOVING_SPEED    : REAL := 0.2;    (* m/s, above this it moves (hysteresis to ZERO_SPEED) *)
     ACCEL_ON        : REAL := 0.05;   (* m/s2, acceleration that starts Accel/Decel *)
@@ -338,150 +334,170 @@ END_VAR
 
     ts := DINT_TO_REAL(TIME_TO_DINT(CONTROL_PERIOD)) / 1000.0;
 
-    (* ---------------------------------------------------------------- HMI limits
-       The HMI may write anything; clamp here and write back so the HMI shows what is
-       in effect. *)
-    tensionSetpoint := LIMIT(0.0, tensionSetpoint, TENSION_SP_MAX);
-    tensionRampRate := MAX(tensionRampRate, 0.0);
-    tensionKp := LIMIT(0.0, tensionKp, KP_MAX);
-    tensionKi := LIMIT(0.0, tensionKi, KI_MAX);
-    decelStep := LIMIT(0.0, decelStep, DECEL_STEP_MAX);
-    decelRampRate := MAX(decelRampRate, 0.0);
-    standstillVoltage := LIMIT(0.0, standstillVoltage, EP_VOLTAGE_MAX);
-    holdRampRate := MAX(holdRampRate, 0.0);
-    deviationLimit := MAX(deviationLimit, 0.0);
-
     (* ---------------------------------------------------------------- inputs *)
-    aiTension(raw := aiTensionRaw, engMin := 0.0, engMax := TENSION_RANGE);
-    aiSpeed(raw := aiSpeedRaw, engMin := 0.0, engMax := SPEED_RANGE);
-    aiPressure(raw := aiPressureRaw, engMin := 0.0, engMax := PRESSURE_RANGE);
-    gTension := aiTension.value;
-    gWindupSpeed := aiSpeed.value;
-    gBrakePressure := aiPressure.value;
+    aiTension(raw := tensionRaw, engMin := 0.0, engMax := TENSION_RANGE, rawMax := RAW_FULL_SCALE);
+    aiSpeed(raw := speedRaw, engMin := 0.0, engMax := SPEED_RANGE, rawMax := RAW_FULL_SCALE);
+    aiPressure(raw := pressureRaw, engMin := 0.0, engMax := PRESSURE_RANGE, rawMax := RAW_FULL_SCALE);
+    aiSpeedRef(raw := speedRefRaw, engMin := 0.0, engMax := SPEED_RANGE, rawMax := RAW_FULL_SCALE);
+    hmiTension := aiTension.value;
+    hmiSpeed := aiSpeed.value;
+    hmiPressure := aiPressure.value;
+    hmiSpeedReference := aiSpeedRef.value;
 
     (* A single bad sample must not throw the regulator into MANUAL: 4 scans. *)
     tensionFaultDelay(IN := aiTension.fault, PT := T#200ms);
-    gTensionSensorFault := tensionFaultDelay.Q;
-    gSpeedSensorFault := aiSpeed.fault;
-    gPressureSensorFault := aiPressure.fault;
+    hmiTensionSensorFault := tensionFaultDelay.Q;
+    hmiSpeedSensorFault := aiSpeed.fault;
+    hmiPressureSensorFault := aiPressure.fault;
 
     (* Windup acceleration from the speed difference, low-pass filtered because one count
        of speed (1.5 mm/s) over 50 ms is already 0.03 m/s2. *)
     IF NOT initDone THEN
-        speedLast := gWindupSpeed;
+        speedLast := hmiSpeed;
         initDone := TRUE;
     END_IF
     windupAccel := windupAccel + ts / (ACCEL_FILTER + ts)
-                   * ((gWindupSpeed - speedLast) / ts - windupAccel);
-    speedLast := gWindupSpeed;
+                   * ((hmiSpeed - speedLast) / ts - windupAccel);
+    speedLast := hmiSpeed;
 
     (* ---------------------------------------------------------------- machine state *)
-    IF NOT diEStopOk THEN
-        gMachineState := E_MachineState.EStop;
-    ELSIF NOT gSpeedSensorFault THEN
+    hmiEStopActive := eStop;
+    IF eStop THEN
+        machineState := E_MachineState.EStop;
+    ELSIF NOT hmiSpeedSensorFault THEN
         (* With the speed signal lost the state is frozen (E-stop still acts): guessing
            "standstill" from a clamped 0 m/s could release the brake of a turning roll. *)
-        CASE gMachineState OF
+        CASE machineState OF
         E_MachineState.EStop:
             (* Leave only at standstill and with run removed: no restart straight out of
                an emergency stop. Full brake is kept until then. *)
-            IF NOT diRun AND gWindupSpeed < ZERO_SPEED THEN
-                gMachineState := E_MachineState.Stopped;
+            IF NOT runCommand AND hmiSpeed < ZERO_SPEED THEN
+                machineState := E_MachineState.Stopped;
             END_IF
         E_MachineState.Stopped:
             (* Regulation starts when the web really moves: at standstill a friction brake
                cannot change the tension and the integrator would only wind up. *)
-            IF gWindupSpeed > MOVING_SPEED THEN
-                IF diRun THEN
-                    gMachineState := E_MachineState.Accelerating;
+            IF hmiSpeed > MOVING_SPEED THEN
+                IF runCommand THEN
+                    machineState := E_MachineState.Accelerating;
                 ELSE
-                    gMachineState := E_MachineState.Decelerating; (* coasting, no run *)
+                    machineState := E_MachineState.Decelerating; (* coasting, no run *)
                 END_IF
             END_IF
         E_MachineState.Accelerating, E_MachineState.Running, E_MachineState.Decelerating:
             (* Between ACCEL_OFF and ACCEL_ON the state is kept, so noise cannot make it
                chatter. *)
-            IF gWindupSpeed < ZERO_SPEED THEN
-                gMachineState := E_MachineState.Stopped;
-            ELSIF NOT diRun OR windupAccel < -ACCEL_ON THEN
-                gMachineState := E_MachineState.Decelerating;
+            IF hmiSpeed < ZERO_SPEED THEN
+                machineState := E_MachineState.Stopped;
+            ELSIF NOT runCommand OR windupAccel < -ACCEL_ON THEN
+                machineState := E_MachineState.Decelerating;
             ELSIF windupAccel > ACCEL_ON THEN
-                gMachineState := E_MachineState.Accelerating;
+                machineState := E_MachineState.Accelerating;
             ELSIF ABS(windupAccel) < ACCEL_OFF THEN
-                gMachineState := E_MachineState.Running;
+                machineState := E_MachineState.Running;
             END_IF
         END_CASE
     END_IF
+    hmiMachineState := machineState;
 
     (* ---------------------------------------------------------------- mode
-       MANUAL if the desk selector or the HMI asks for it, or after a load cell fault.
-       The fault latch is released only once the signal is good again and the operator
-       has selected MANUAL, so AUTO is always re-entered by an operator action. *)
-    IF gTensionSensorFault THEN
-        faultManual := TRUE;
-    ELSIF NOT diAutoSelect OR modeRequest = E_RegulatorMode.Manual THEN
-        faultManual := FALSE;
-    END_IF
-    manualSelected := NOT diAutoSelect OR modeRequest = E_RegulatorMode.Manual OR faultManual;
+       A load cell fault forces MANUAL at once; the mode logic (MachineControl) latches it
+       until the operator acts. *)
+    manualSelected := manualMode OR hmiTensionSensorFault;
     IF manualSelected THEN
-        gRegulatorMode := E_RegulatorMode.Manual;
+        hmiRegulatorMode := E_RegulatorMode.Manual;
     ELSE
-        gRegulatorMode := E_RegulatorMode.Auto;
+        hmiRegulatorMode := E_RegulatorMode.Auto;
     END_IF
 
     regulating := NOT manualSelected
-                  AND (gMachineState = E_MachineState.Accelerating
-                       OR gMachineState = E_MachineState.Running
-                       OR gMachineState = E_MachineState.Decelerating);
+                  AND (machineState = E_MachineState.Accelerating
+                       OR machineState = E_MachineState.Running
+                       OR machineState = E_MachineState.Decelerating);
 
     (* ---------------------------------------------------------------- setpoint
        While the PI is not regulating, the ramped setpoint follows the measured tension:
        when it takes over it starts with zero error and then ramps to the operator's
        setpoint, so neither the start nor a return to AUTO kicks the brake. *)
-    setpointRamp(target := tensionSetpoint, rate := tensionRampRate,
-                 sampleTime := CONTROL_PERIOD, track := NOT regulating, trackValue := gTension);
-    gTensionSetpointRamp := setpointRamp.out;
+    setpointRamp(target := hmiTensionSetpoint, rate := parTensionRampRate,
+                 sampleTime := CONTROL_PERIOD, track := NOT regulating, trackValue := hmiTension);
+    hmiTensionSetpointRamp := setpointRamp.out;
 
     (* ---------------------------------------------------------------- forced output
        At standstill in AUTO the brake is ramped from the voltage it had to the
        standstill voltage; holdRamp follows the output while it is not in charge, so it
        always starts from the voltage actually applied. In E-stop the full-brake value is
        applied at once; that step is intended. *)
-    holdActive := gMachineState = E_MachineState.Stopped AND NOT manualSelected;
-    holdRamp(target := standstillVoltage, rate := holdRampRate,
-             sampleTime := CONTROL_PERIOD, track := NOT holdActive, trackValue := gEPVoltage);
-    IF gMachineState = E_MachineState.EStop THEN
+    holdActive := machineState = E_MachineState.Stopped AND NOT manualSelected;
+    holdRamp(target := parStandstillVoltage, rate := parHoldRampRate,
+             sampleTime := CONTROL_PERIOD, track := NOT holdActive, trackValue := hmiEPVoltage);
+    IF machineState = E_MachineState.EStop THEN
         trackVoltage := ESTOP_VOLTAGE;
     ELSE
         trackVoltage := holdRamp.out;
     END_IF
 
     (* ---------------------------------------------------------------- regulator *)
-    tensionPI(setpoint := gTensionSetpointRamp,
-              actual := gTension,
+    tensionPI(setpoint := hmiTensionSetpointRamp,
+              actual := hmiTension,
               sampleTime := CONTROL_PERIOD,
-              kp := tensionKp,
-              ki := tensionKi,
+              kp := parTensionKp,
+              ki := parTensionKi,
               outMin := 0.0,
               outMax := EP_VOLTAGE_MAX,
               manual := manualSelected,
-              manualTrack := manualTrack,
-              track := holdActive OR gMachineState = E_MachineState.EStop,
+              manualTrack := parManualTrack,
+              track := holdActive OR machineState = E_MachineState.EStop,
               trackValue := trackVoltage,
-              decelerating := gMachineState = E_MachineState.Decelerating,
-              decelStep := decelStep,
-              decelRate := decelRampRate,
-              manualValue := manualVoltage);
-    gEPVoltage := tensionPI.out;
+              decelerating := machineState = E_MachineState.Decelerating,
+              decelStep := SEL(parDecelStepEnable, 0.0, parDecelStep),
+              decelRate := parDecelRampRate,
+              manualValue := hmiManualVoltage);
+    hmiEPVoltage := tensionPI.out;
+
+    (* A start out of standstill with the brake still near the E-stop's full pressure
+       would snap the web: the PI, starting from that voltage, cannot release the brake
+       faster than the E/P's 3 s lag. So a start waits until the hold ramp has arrived
+       (MANUAL: the operator is responsible for the voltage). *)
+    startPermitted := machineState = E_MachineState.Stopped
+                      AND (manualSelected OR ABS(hmiEPVoltage - parStandstillVoltage) <= HOLD_REACHED);
 
     (* ---------------------------------------------------------------- output *)
-    aoEP(value := gEPVoltage, engMin := 0.0, engMax := EP_VOLTAGE_MAX);
-    aqEPVoltage := aoEP.raw;
+    aoEP(value := hmiEPVoltage, engMin := 0.0, engMax := EP_VOLTAGE_MAX, rawMax := RAW_FULL_SCALE);
+    epVoltageRaw := aoEP.raw;
 
     (* ---------------------------------------------------------------- alarms
-       Only while the regulator is responsible for the tension; the delay rides through
-       the short dip at the S-curve round-out that the paper shows. *)
-    deviationTimer(IN := regulating AND ABS(tensionPI.error) > deviationLimit,
-                   PT := deviationDelay);
-    gTensionDeviation := deviationTimer.Q;
+       Only at steady speed in AUTO: while the speed changes the parent roll's inertia
+       sets the tension (about 1490 N while accelerating at 0.5 m/s2, with the brake
+       fully open), which no brake pressure can correct. The delay rides through the dip
+       and overshoot after the S-curve round-out that the paper shows (about 8 s). *)
+    deviationTimer(IN := regulating AND machineState = E_MachineState.Running
+                         AND ABS(tensionPI.error) > parDeviationLimit,
+                   PT := parDeviationDelay);
+    hmiTensionDeviation := deviationTimer.Q;
+END_FUNCTION_BLOCK
+
+
+(* ======================================================================================
+   TensionControl: the regulator on the machine's I/O (Control task, 50 ms).
+   ====================================================================================== *)
+PROGRAM TensionControl
+VAR
+    aiTensionRaw   AT %IW0   : INT;   (* load cell amplifier, 0..32767 = 0..2000 N *)
+    aiSpeedRaw     AT %IW2   : INT;   (* windup surface speed, 0..32767 = 0..50 m/s *)
+    aiPressureRaw  AT %IW4   : INT;   (* brake airbag pressure, 0..32767 = 0..600 kPa *)
+    aiSpeedRefRaw  AT %IW6   : INT;   (* drive speed reference, 0..32767 = 0..50 m/s *)
+    diEStopOk      AT %IX8.2 : BOOL;  (* E-stop circuit healthy. Normally closed, so a
+                                         pressed button or a broken wire both read FALSE
+                                         = emergency stop *)
+    aqEPVoltage    AT %QW0   : INT;   (* E/P transducer command, 0..32767 = 0..10 V *)
+    control        : FB_TensionControl;
+END_VAR
+    (* The E-stop is read here, not through the main task, so full brake follows within
+       one Control period of the circuit opening. *)
+    control(tensionRaw := aiTensionRaw, speedRaw := aiSpeedRaw, pressureRaw := aiPressureRaw,
+            speedRefRaw := aiSpeedRefRaw, eStop := NOT diEStopOk OR hmiEStop,
+            runCommand := gDriveRun, manualMode := gManualMode);
+    aqEPVoltage := control.epVoltageRaw;
+    gStartPermitted := control.startPermitted;
 END_PROGRAM

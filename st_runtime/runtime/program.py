@@ -27,6 +27,7 @@ from ..compiler.codegen import CompileError, ModuleCode, generate, py_name
 from ..diagnostics import Diagnostic, error
 from ..loader import LoadResult, load_program
 from ..semantics.checker import CheckedProgram
+from ..semantics import types as T
 from ..semantics.index import PouSymbol, VarSymbol
 from . import clock as _clock
 from .cost import PROFILES, CostProfile
@@ -51,7 +52,10 @@ class LoadError(Exception):
 
 
 class Instance:
-    """A view of one program instance (or of the globals) for reading and writing."""
+    """A view of one program instance (or of the globals) for reading and writing.
+
+    A name may be a path into the instance's FB instances and structs, as in ST:
+    `winder.t1`, `regulator.tensionPI.out`."""
 
     def __init__(self, obj: Any, variables: dict[str, VarSymbol]):
         self._obj = obj
@@ -63,13 +67,38 @@ class Instance:
             raise KeyError(f"no variable '{name}'")
         return sym
 
+    def _resolve(self, path: str) -> tuple[Any, str, T.Type]:
+        """The object holding the last element of `path`, its attribute name, its type."""
+        first, *members = path.split(".")
+        sym = self._symbol(first)
+        holder, attribute, var_type = self._obj, py_name(sym.name), sym.type
+        for member in members:
+            s = T.strip(var_type)
+            if isinstance(s, T.PouInstanceType) and member.upper() in s.pou.vars:
+                inner = s.pou.vars[member.upper()]
+                name, inner_type = inner.name, inner.type
+            elif isinstance(s, T.StructType) and s.member(member) is not None:
+                found = s.member(member)
+                name, inner_type = found.name, found.type
+            else:
+                raise KeyError(f"no variable '{path}' ({var_type.name} has no member '{member}')")
+            holder, attribute, var_type = getattr(holder, attribute), py_name(name), inner_type
+        return holder, attribute, var_type
+
+    def type_of(self, name: str) -> T.Type:
+        """The ST type of variable (or path) `name`."""
+        return self._resolve(name)[2]
+
     def read(self, name: str) -> Any:
-        """The run-time value of variable `name` (any case)."""
-        return getattr(self._obj, py_name(self._symbol(name).name))
+        """The run-time value of variable (or path) `name` (any case)."""
+        holder, attribute, _ = self._resolve(name)
+        return getattr(holder, attribute)
 
     def write(self, name: str, value: Any) -> None:
-        """Set variable `name` as an HMI or a test would (the value must fit the type)."""
-        setattr(self._obj, py_name(self._symbol(name).name), value)
+        """Set variable (or path) `name` as an HMI or a test would (the value must fit the
+        type)."""
+        holder, attribute, _ = self._resolve(name)
+        setattr(holder, attribute, value)
 
     def dump(self) -> dict[str, Any]:
         """All variables as JSON-ready data."""

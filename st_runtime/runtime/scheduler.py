@@ -212,7 +212,10 @@ class Scheduler:
     def run(self, duration_ns: int) -> None:
         """Run all tasks for `duration_ns` of (virtual or wall) time."""
         gc_was_enabled = gc.isenabled()
-        start = self.cpu.t if not self.realtime else self.position_ns
+        # From where the previous run was to end, not from where its last scan ended:
+        # a scan that ran past that end must not shift every later run's end (a
+        # scenario's sample instants would drift off the task periods).
+        start = self.position_ns
         if self.realtime or self.speed:
             # The wall clock counts from here, so that its 'now' goes on where the
             # previous run stopped.
