@@ -42,7 +42,8 @@ A scenario is a TOML file, usually under a project's `scenarios/` directory:
 Times are IEC duration literals (`"T#1m30s"`); `"500ms"` without the prefix is accepted too.
 
 Actions (one or more of these keys per `[[action]]`, applied in the order listed):
-- `set`: variables `Instance.var` / `GLOBALS.var`, as an HMI writes them. The value is
+- `set`: variables `Instance.var` / `GLOBALS.var` (or a path into an FB instance or a
+  struct, `Instance.fb.var`), as an HMI writes them. The value is
   converted to the variable's type: BOOL from true/false, integers from whole numbers
   (range checked), REAL/LREAL from numbers, enums by value name (`"Manual"`), TIME from a
   duration literal, STRING from a string. `%I` addresses are driven on the field side of
@@ -89,10 +90,11 @@ Expectations (`kind` and its keys; every kind but `no_fault` and `max_scan_time`
   golden sample in the window must be within tolerance of the run's sample at the same
   time. `stplc test --update-golden` records the golden traces instead of comparing.
 `within`, `never`, `settles` and `eventually` also take `equals` instead of the bounds (a
-number, true/false, or an enum value name for an enum variable).
+number, true/false, or an enum value name for an enum variable; for a REAL variable the
+number is rounded to REAL first, so `equals = 0.1` matches the REAL 0.1).
 
-Signals are trace column names (`plant.t1`, `Regulator.aqEPVoltage`, `GLOBALS.gTension`,
-`%IW0` raw, `eng.%IW0` engineering units). Samples are taken once per `sample` step, with
+Signals are trace column names (`plant.t1`, `Regulator.aqEPVoltage`, `GLOBALS.hmiTension`,
+`Simulation.winder.t1` inside an FB instance, `%IW0` raw, `eng.%IW0` engineering units). Samples are taken once per `sample` step, with
 the time of the latest plant step in it (t = 0, sample, ..., duration: the tasks due at
 `duration` run too). A sample that is not available yet (NaN: an `eng.%QW0` before the
 program's first write) is not checked.
@@ -838,13 +840,20 @@ class _Binding:
         ramp["write"] = lambda v: view.write(name, convert(v))
 
     def _comparable(self, signal: str, value: Any, where: str) -> Any:
-        """`equals` as the recorded value looks: enum names → their integer."""
+        """`equals` as the recorded value looks: enum names → their integer, a number for
+        a REAL variable rounded to REAL (`equals = 0.1` means the REAL nearest 0.1)."""
+        variable = "." in signal and not signal.startswith(("plant.", "eng.", "%"))
         if isinstance(value, str):
-            if "." in signal and not signal.startswith(("plant.", "eng.", "%")):
+            if variable:
                 view, name, var_type = self._variable(signal, where, "equals")
                 return self._convert(var_type, value, f"equals ({signal})", where)
             raise self.fail(where, f"equals: {value!r} is a name, but {signal} is not an "
                             "enum variable")
+        if variable and not isinstance(value, bool):
+            view, name, var_type = self._variable(signal, where, "equals")
+            s = T.strip(var_type)
+            if isinstance(s, T.Elementary) and s.category == "real":
+                return float(self._convert(var_type, value, f"equals ({signal})", where))
         return float(value)
 
 

@@ -15,6 +15,19 @@ CORPUS = ROOT / "tests" / "corpus"
 EXPECT = re.compile(r"//\s*expect:\s*((?:[EW]\d{3}\s*)+)")
 
 
+def copy_winder_without_scenarios(target: Path) -> Path:
+    """A copy of programs/winder at `target` with an empty scenarios/ directory and no
+    default scenario (nor the paper-method configuration, whose scenario lives there)."""
+    import shutil
+
+    shutil.copytree(ROOT / "programs" / "winder", target,
+                    ignore=shutil.ignore_patterns("scenarios", "paper_method"))
+    (target / "scenarios").mkdir()
+    project_file = target / "stplc.toml"
+    project_file.write_text(re.sub(r'(?m)^scenario = ".*"\n', "", project_file.read_text()))
+    return target
+
+
 def diagnose(text: str, path: str = "test.st"):
     """Parse and check ST text; all diagnostics (parse errors stop before checking)."""
     unit, diags = parse_text(text, path)

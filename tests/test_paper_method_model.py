@@ -347,8 +347,9 @@ def test_the_st_plant_in_the_interrupt_tracks_the_python_plant(both_configuratio
 
 def test_the_interrupt_scan_time_is_reported_as_the_paper_did(tmp_path):
     """The paper's PLC needed 5 ms of the 10 ms interrupt for the simulation. With the
-    paper-plc cost profile the ST simulation takes about 4 ms, and the interrupts that
-    also run the regulator about 8.3 ms: below the period, with 17 % margin."""
+    paper-plc cost profile the ST simulation takes about 3.9 ms, and the interrupts that
+    also run the regulator up to 8.9 ms (over a production run; about 8 ms in these
+    first 2 s): below the period, and the task table shows both."""
     import json
     import subprocess
     import sys

@@ -8,7 +8,7 @@ import shutil
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, copy_winder_without_scenarios
 
 pytest_plugins = ["pytester"]
 
@@ -62,13 +62,7 @@ def test_a_compile_error_is_a_collection_error_with_the_diagnostic(plc_tests):
 
 
 def test_scenarios_of_a_project_are_items(pytester):
-    project = pytester.path / "winder"
-    shutil.copytree(ROOT / "programs" / "winder", project,
-                    ignore=shutil.ignore_patterns("scenarios"))
-    (project / "scenarios").mkdir()
-    project_file = project / "stplc.toml"     # without the default scenario left behind
-    project_file.write_text(project_file.read_text().replace(
-        'scenario = "scenarios/accelerate.toml"\n', ""))
+    project = copy_winder_without_scenarios(pytester.path / "winder")
     (project / "scenarios" / "estop.toml").write_text("""
 [scenario]
 name = "power-up emergency stop"

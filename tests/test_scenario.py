@@ -13,7 +13,8 @@ from st_runtime.scenario import ScenarioError, load_scenario, run_scenario
 from conftest import ROOT
 
 WINDER = ROOT / "programs" / "winder"
-SHIPPED = sorted((WINDER / "scenarios").glob("*.toml"))
+SHIPPED = sorted((WINDER / "scenarios").glob("*.toml")) \
+    + sorted((WINDER / "paper_method" / "scenarios").glob("*.toml"))
 
 
 def write(tmp_path: Path, text: str, name: str = "s.toml") -> Path:
@@ -23,8 +24,13 @@ def write(tmp_path: Path, text: str, name: str = "s.toml") -> Path:
 
 
 def test_the_winder_ships_its_verification_scenarios():
+    """One scenario per verification run of the paper, and its future work."""
     names = {p.stem for p in SHIPPED}
-    assert {"accelerate", "normal_stop", "emergency_stop", "auto_manual_bumpless"} <= names
+    assert {"production_run", "accelerate", "scurve_round_out", "steady_state", "normal_stop",
+            "normal_stop_without_decel_step", "emergency_stop", "restart_interlock",
+            "tension_change", "auto_manual_bumpless", "hmi_interface", "scan_times",
+            "interrupt_scan_time", "low_speed_friction_brake", "operating_point_small_roll",
+            "build_down"} <= names
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import csv
 import re
-import shutil
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -14,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, copy_winder_without_scenarios
 from plant.winder import load_params
 from st_runtime.scenario import ScenarioError, prepare_scenario, read_golden, run_scenario
 
@@ -134,12 +133,7 @@ from = "T#2s"
 
 @pytest.fixture
 def project_copy(tmp_path) -> Path:
-    target = tmp_path / "winder"
-    shutil.copytree(WINDER, target, ignore=shutil.ignore_patterns("scenarios", "paper_method"))
-    (target / "scenarios").mkdir()
-    project_file = target / "stplc.toml"     # without the default scenario left behind
-    project_file.write_text(re.sub(r'(?m)^scenario = ".*"\n', "", project_file.read_text()))
-    return target
+    return copy_winder_without_scenarios(tmp_path / "winder")
 
 
 VIOLATED = """

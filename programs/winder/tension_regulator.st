@@ -99,9 +99,11 @@ END_VAR
         value := engMin;
         fault := TRUE;
     ELSE
+        (* The differences in integer arithmetic (the 32-bit register, no overflow),
+           then two conversions: every call costs a PLC scan time in the interrupt. *)
         rawClamped := LIMIT(rawMin, raw, rawMax);
-        value := engMin + (INT_TO_REAL(rawClamped) - INT_TO_REAL(rawMin))
-                 * (engMax - engMin) / (INT_TO_REAL(rawMax) - INT_TO_REAL(rawMin));
+        value := engMin + DINT_TO_REAL(rawClamped - rawMin) * (engMax - engMin)
+                 / DINT_TO_REAL(rawMax - rawMin);
         (* Below the live zero: a lost loop current reads far below 0, while a few counts
            of offset at zero load (slack web at standstill) are normal, hence the margin.
            At the top code the converter is saturated and the true value is unknown; the
@@ -134,8 +136,8 @@ END_VAR
         (* Clamping first keeps the product inside the INT range, so REAL_TO_INT (which
            rounds to nearest) can never overflow. *)
         clamped := LIMIT(engMin, value, engMax);
-        raw := REAL_TO_INT(INT_TO_REAL(rawMin) + (clamped - engMin) / (engMax - engMin)
-                           * (INT_TO_REAL(rawMax) - INT_TO_REAL(rawMin)));
+        raw := rawMin + REAL_TO_INT((clamped - engMin) / (engMax - engMin)
+                                    * DINT_TO_REAL(rawMax - rawMin));
     END_IF
 END_FUNCTION_BLOCK
 
@@ -162,7 +164,7 @@ END_VAR
         out := trackValue;
     ELSE
         (* A negative rate would invert the LIMIT bounds; treat it as "hold". *)
-        maxStep := MAX(rate, 0.0) * MAX(DINT_TO_REAL(TIME_TO_DINT(sampleTime)) / 1000.0, 0.0);
+        maxStep := MAX(rate, 0.0) * MAX(TIME_TO_REAL(sampleTime) / 1000.0, 0.0);
         out := LIMIT(out - maxStep, target, out + maxStep);
     END_IF
 END_FUNCTION_BLOCK
@@ -228,7 +230,7 @@ VAR_TEMP
     pTerm        : REAL;          (* V, proportional part *)
     ff           : REAL;          (* V, deceleration feed-forward in effect *)
 END_VAR
-    ts := MAX(DINT_TO_REAL(TIME_TO_DINT(sampleTime)) / 1000.0, 0.0);
+    ts := MAX(TIME_TO_REAL(sampleTime) / 1000.0, 0.0);   (* TIME_TO_REAL gives ms *)
     error := setpoint - actual;
     pTerm := kp * error;
 
@@ -332,7 +334,7 @@ VAR CONSTANT
     ACCEL_FILTER    : REAL := 0.5;    (* s, time constant of the acceleration filter *)
 END_VAR
 
-    ts := DINT_TO_REAL(TIME_TO_DINT(CONTROL_PERIOD)) / 1000.0;
+    ts := TIME_TO_REAL(CONTROL_PERIOD) / 1000.0;         (* TIME_TO_REAL gives ms *)
 
     (* ---------------------------------------------------------------- inputs *)
     aiTension(raw := tensionRaw, engMin := 0.0, engMax := TENSION_RANGE, rawMax := RAW_FULL_SCALE);
