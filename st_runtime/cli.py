@@ -214,6 +214,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
             print(exc, file=sys.stderr)
             return 1
         scenario.apply_to_project(project)
+    if program.timing is not None:
+        # The run's mode first: the plant coupling and the trace ask for the tasks too.
+        program.task_model(realtime=args.realtime, speed=args.speed)
     try:
         machine = _machine(program, project, args)
     except ProjectError as exc:

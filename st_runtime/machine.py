@@ -210,7 +210,8 @@ class Machine:
 
     # ---------------------------------------------------------------- running
 
-    def run(self, duration_ns: int, realtime: bool = False, speed: Optional[float] = None) -> None:
+    def run(self, duration_ns: int, realtime: Optional[bool] = None,
+            speed: Optional[float] = None) -> None:
         """Run the tasks (and the plant) for `duration_ns`; the trace is closed even when a
         fault or Ctrl-C ends the run."""
         try:
@@ -218,7 +219,7 @@ class Machine:
         finally:
             self.close()
 
-    def advance(self, duration_ns: int, realtime: bool = False,
+    def advance(self, duration_ns: int, realtime: Optional[bool] = None,
                 speed: Optional[float] = None) -> None:
         """Run the tasks (and the plant) for `duration_ns` more, continuing where the
         previous call ended; the trace stays open (a scenario advances step by step)."""

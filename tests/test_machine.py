@@ -186,3 +186,42 @@ def test_memory_stays_bounded_on_long_runs(tmp_path):
     grown = tracemalloc.get_traced_memory()[0] - before
     tracemalloc.stop()
     assert grown < 2_000_000, grown              # bounded: no per-scan or per-row growth
+
+
+def test_realtime_run_of_a_plant_project_is_paced_on_the_wall_clock():
+    """The plant coupling asks for the tasks before the run does: the task model must
+    still be the real-time one (it once stayed virtual, ran 2 s in 0.4 s and reported
+    the modelled scan overhead as wall times)."""
+    import time
+
+    started = time.perf_counter()
+    r = stplc("run", "programs/winder", "--realtime", "--duration", "500ms")
+    elapsed = time.perf_counter() - started
+    assert r.returncode == 0, r.stderr
+    assert "task statistics (wall times in µs)" in r.stderr
+    assert elapsed >= 0.5
+    interrupt = next(line for line in r.stderr.splitlines() if line.startswith("Interrupt"))
+    assert interrupt.split()[3] == "50"        # 50 interrupts of 10 ms in 0.5 s
+
+
+def test_the_task_model_refuses_a_second_mode():
+    project = load_project(WINDER / "stplc.toml")
+    program = load(project.sources, timing="virtual", profile=project.cpu)
+    program.task_model()                                 # built in virtual time
+    assert program.task_model(realtime=False) is program.task_model()
+    with pytest.raises(ValueError, match="built for virtual time"):
+        program.task_model(realtime=True)
+
+
+def test_writing_a_real_from_python_rounds_it_to_single_precision():
+    program = load([str(WINDER / name) for name in ("tension_regulator.st", "hmi.st",
+                    "machine_control.st", "configuration.st")], timing="virtual")
+    g = program.instance("GLOBALS")
+    g.write("parTensionKp", 0.1)
+    assert g.read("parTensionKp") == 0.10000000149011612       # the REAL nearest 0.1
+    regulator = program.instance("Regulator")
+    regulator.write("control.tensionPI.kp", 0.3)               # a path into FB instances
+    assert regulator.read("control.tensionPI.kp") == pytest.approx(0.3, rel=1e-7)
+    assert regulator.read("control.tensionPI.kp") != 0.3
+    with pytest.raises(KeyError, match="no member 'nope'"):
+        regulator.read("control.nope")

@@ -32,6 +32,7 @@ from ..semantics.index import PouSymbol, VarSymbol
 from . import clock as _clock
 from .cost import PROFILES, CostProfile
 from .dump import dump_instance, dump_value
+from .values import to_real
 from .faults import PlcFault, WatchdogFault
 from .image import Binding, ProcessImage
 from .scheduler import Scheduler
@@ -96,8 +97,13 @@ class Instance:
 
     def write(self, name: str, value: Any) -> None:
         """Set variable (or path) `name` as an HMI or a test would (the value must fit the
-        type)."""
-        holder, attribute, _ = self._resolve(name)
+        type; a number written to a REAL is rounded to single precision, as a REAL store
+        is)."""
+        holder, attribute, var_type = self._resolve(name)
+        s = T.strip(var_type)
+        if isinstance(s, T.Elementary) and s.name == "REAL" and isinstance(value, (int, float)) \
+                and not isinstance(value, bool):
+            value = to_real(float(value))
         setattr(holder, attribute, value)
 
     def dump(self) -> dict[str, Any]:
@@ -196,25 +202,37 @@ class Program:
 
     # ---------------------------------------------------------------- task model
 
-    def run_tasks(self, duration_ns: int, realtime: bool = False,
+    def run_tasks(self, duration_ns: int, realtime: Optional[bool] = None,
                   speed: Optional[float] = None) -> Scheduler:
         """Run the CONFIGURATION's tasks for `duration_ns` (virtual time, or paced on the
         wall clock); returns the scheduler, whose tasks hold the scan statistics. The
-        program must have been loaded with `timing` ('virtual', or 'wall' for real time)."""
+        program must have been loaded with `timing` ('virtual', or 'wall' for real time).
+        `realtime` and `speed` as in `task_model` (None: as the task model was built)."""
         scheduler = self.task_model(realtime, speed)
         with self.watchdog:
             scheduler.run(duration_ns)
         return scheduler
 
-    def task_model(self, realtime: bool = False, speed: Optional[float] = None) -> Scheduler:
-        """The scheduler with the configuration's tasks (built once; set a task's
-        `watchdog_ns` / `watchdog_sensitivity` here before running)."""
+    def task_model(self, realtime: Optional[bool] = None,
+                   speed: Optional[float] = None) -> Scheduler:
+        """The scheduler with the configuration's tasks (set a task's `watchdog_ns` /
+        `watchdog_sensitivity` here before running). It is built once, at the first call,
+        in virtual time unless `realtime`, paced at `speed` if given; a later call that
+        asks for another mode raises ValueError rather than run in the wrong one (build it
+        with the run's mode before anything else asks for the tasks)."""
         if self.scheduler is None:
             if self.timing is None:
                 raise ValueError("load the program with timing='virtual' or 'wall' to run tasks")
-            self.scheduler = Scheduler(build_tasks(self), realtime=realtime, speed=speed,
+            self.scheduler = Scheduler(build_tasks(self), realtime=bool(realtime), speed=speed,
                                        scan_overhead_ns=0 if realtime else self.profile.scan_overhead_ns)
             self.namespace["CPU"] = self.scheduler.cpu
+        elif (realtime is not None and bool(realtime) != self.scheduler.realtime) or \
+                (speed is not None and speed != self.scheduler.speed):
+            built = "real time" if self.scheduler.realtime else \
+                (f"virtual time at speed {self.scheduler.speed:g}" if self.scheduler.speed
+                 else "virtual time")
+            raise ValueError(f"the task model was built for {built}; ask for the run's mode "
+                             "in the first task_model() call")
         return self.scheduler
 
     def bindings_of(self, instance: str) -> list[Binding]:
