@@ -37,40 +37,15 @@ def _build_parser() -> argparse.ArgumentParser:
                          description="Compile ST files (or a directory) and run them. Without a "
                          "CONFIGURATION every PROGRAM is instanced under its own name and "
                          "scanned in one cyclic task.")
-    run.add_argument("targets", nargs="+", metavar="TARGET", help=".st/.EXP files or directories")
-    length = run.add_mutually_exclusive_group()
-    length.add_argument("--cycles", type=_positive_int, metavar="N", help="run N scans (default 1)")
-    length.add_argument("--duration", type=_duration, metavar="TIME",
-                        help="run this much virtual time (T#1s, 1s, 500ms)")
-    run.add_argument("--interval", type=_duration, default=10_000_000, metavar="TIME",
-                     help="cycle time of the task (default T#10ms)")
-    run.add_argument("--dump-json", action="store_true",
-                     help="print the final state of every instance and the globals as JSON")
-    run.add_argument("--emit-python", action="store_true",
-                     help="print the generated Python module instead of running")
-    run.add_argument("--watchdog", type=_duration, default=1_000_000_000, metavar="TIME",
-                     help="longest wall-clock time one scan may take (default 1s)")
-    run.add_argument("--realtime", action="store_true",
-                     help="pace the tasks on the wall clock and measure real scan times")
-    run.add_argument("--fifo", action="store_true",
-                     help="with --realtime, ask the OS for the SCHED_FIFO real-time policy "
-                          "(only for programs without a main task: Linux throttles a FIFO "
-                          "process that never sleeps, 50 ms in every second)")
-    run.add_argument("--speed", type=_positive_float, metavar="X",
-                     help="pace virtual time at X times real time (for watching a run)")
-    run.add_argument("--cpu", metavar="PROFILE",
-                     help="CPU cost profile for virtual time (default: the project file's "
-                          "[cpu], else 'default'): " + ", ".join(_profiles()))
-    run.add_argument("--trace", metavar="PATH",
-                     help="stream a CSV trace: time, then plant signals, ST variables, raw I/O")
-    run.add_argument("--stats-json", metavar="PATH",
-                     help="write the task statistics to PATH as JSON")
-    run.add_argument("--task-watchdog", action="append", default=[], type=_task_watchdog,
-                     metavar="TASK=TIME[:N]",
-                     help="fault TASK when its scan takes longer than TIME (modelled time, "
-                          "or wall time with --realtime) N times in a row (default 1); "
-                          "may be repeated")
-    run.set_defaults(handler=_cmd_run)
+    _add_run_arguments(run)
+    run.set_defaults(handler=_cmd_run, monitor_command=False)
+    monitor = sub.add_parser("monitor", help="run with the live scan-time monitor "
+                             "(stplc run --monitor)",
+                             description="Run a project (or ST files with a CONFIGURATION) "
+                             "and watch it live: task scan times, HMI values, virtual time. "
+                             "Keys: q quit, space pause, + and - pace.")
+    _add_run_arguments(monitor)
+    monitor.set_defaults(handler=_cmd_run, monitor_command=True)
 
     test = sub.add_parser("test", help="run scenario files and ST unit tests",
                           description="Run scenarios (plant in the loop) and ST unit tests "
@@ -116,6 +91,47 @@ def _build_parser() -> argparse.ArgumentParser:
     explain.set_defaults(handler=_cmd_explain)
     return parser
 
+
+
+def _add_run_arguments(run: argparse.ArgumentParser) -> None:
+    """The arguments `stplc run` and `stplc monitor` share."""
+    run.add_argument("targets", nargs="+", metavar="TARGET", help=".st/.EXP files or directories")
+
+    length = run.add_mutually_exclusive_group()
+    length.add_argument("--cycles", type=_positive_int, metavar="N", help="run N scans (default 1)")
+    length.add_argument("--duration", type=_duration, metavar="TIME",
+                        help="run this much virtual time (T#1s, 1s, 500ms)")
+    run.add_argument("--interval", type=_duration, default=10_000_000, metavar="TIME",
+                     help="cycle time of the task (default T#10ms)")
+    run.add_argument("--dump-json", action="store_true",
+                     help="print the final state of every instance and the globals as JSON")
+    run.add_argument("--emit-python", action="store_true",
+                     help="print the generated Python module instead of running")
+    run.add_argument("--watchdog", type=_duration, default=1_000_000_000, metavar="TIME",
+                     help="longest wall-clock time one scan may take (default 1s)")
+    run.add_argument("--realtime", action="store_true",
+                     help="pace the tasks on the wall clock and measure real scan times")
+    run.add_argument("--fifo", action="store_true",
+                     help="with --realtime, ask the OS for the SCHED_FIFO real-time policy "
+                          "(only for programs without a main task: Linux throttles a FIFO "
+                          "process that never sleeps, 50 ms in every second)")
+    run.add_argument("--speed", type=_positive_float, metavar="X",
+                     help="pace virtual time at X times real time (for watching a run)")
+    run.add_argument("--cpu", metavar="PROFILE",
+                     help="CPU cost profile for virtual time (default: the project file's "
+                          "[cpu], else 'default'): " + ", ".join(_profiles()))
+    run.add_argument("--trace", metavar="PATH",
+                     help="stream a CSV trace: time, then plant signals, ST variables, raw I/O")
+    run.add_argument("--stats-json", metavar="PATH",
+                     help="write the task statistics to PATH as JSON")
+    run.add_argument("--task-watchdog", action="append", default=[], type=_task_watchdog,
+                     metavar="TASK=TIME[:N]",
+                     help="fault TASK when its scan takes longer than TIME (modelled time, "
+                          "or wall time with --realtime) N times in a row (default 1); "
+                          "may be repeated")
+    run.add_argument("--monitor", action="store_true",
+                     help="show the live scan-time monitor while running (a plain-text "
+                          "summary every few seconds when stdout is not a terminal)")
 
 def _positive_int(text: str) -> int:
     try:
@@ -178,6 +194,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from .runtime.cost import PROFILES
     from .runtime.faults import PlcFault
     from .runtime.program import LoadError, load
+    from .monitor import Monitor, MonitorQuit, run_observed
     from .runtime.tasks import TaskError
     from .trace import TraceError
 
@@ -201,6 +218,15 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if args.emit_python:
         print(program.module.source, end="")
         return 0
+    args.monitor = args.monitor or args.monitor_command
+    if args.monitor and args.dump_json:
+        print("stplc: error: --monitor draws on stdout, where --dump-json writes; use one",
+              file=sys.stderr)
+        return 2
+    if args.monitor and program.timing is None:
+        print("stplc: error: --monitor watches the tasks of a CONFIGURATION; the program "
+              "has none", file=sys.stderr)
+        return 2
     status = 0
     scenario = None
     verdict = None          # the default scenario's pass/fail line, printed last
@@ -244,10 +270,22 @@ def _cmd_run(args: argparse.Namespace) -> int:
                           f"{', '.join(t.name for t in scheduler.tasks)})", file=sys.stderr)
                     return 2
                 task.watchdog_ns, task.watchdog_sensitivity = limit, sensitivity
-            if scenario is not None:
-                status, verdict = _run_default_scenario(scenario, machine)
-            else:
-                machine.run(duration, realtime=args.realtime, speed=args.speed)
+            length = scenario.duration_ns if scenario is not None else duration
+            with _watcher(machine, project, args, length) as watcher:
+                try:
+                    if scenario is not None:
+                        status, verdict = _run_default_scenario(scenario, machine, watcher)
+                    elif watcher is not None:
+                        run_observed(machine, duration, watcher.observe)
+                    else:
+                        machine.run(duration)
+                except PlcFault as fault:
+                    if isinstance(watcher, Monitor):
+                        watcher.problem(fault.render())
+                        watcher.finish()
+                    raise
+                if isinstance(watcher, Monitor):
+                    watcher.finish(verdict)
         else:
             if args.duration is not None:
                 cycles = -(-args.duration // args.interval)
@@ -261,6 +299,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
     except PlcFault as fault:
         print(fault.render(), file=sys.stderr)
         status = 2
+    except MonitorQuit:
+        now = program.task_model().position_ns / 1e9
+        print(f"stplc: stopped by the operator at t = {now:g} s", file=sys.stderr)
+        if scenario is not None:
+            verdict = (f"scenario '{scenario.name}' ({scenario.path}): stopped at {now:g} s "
+                       "of its {:g} s, not checked".format(scenario.duration_ns / 1e9))
+            status = 1
     except KeyboardInterrupt:
         print("stplc: interrupted", file=sys.stderr)
         status = 130
@@ -279,19 +324,39 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return status
 
 
-def _run_default_scenario(scenario, machine) -> tuple[int, str]:
+def _watcher(machine, project, args, duration_ns: int):
+    """What watches the run: the monitor (--monitor), a progress bar (a virtual-time run
+    on a terminal), or nothing; a context manager yielding it (or None)."""
+    from contextlib import nullcontext
+
+    from .monitor import Monitor, Progress, hmi_entries
+
+    if args.monitor:
+        hmi = hmi_entries(machine, project.hmi_variables, project.hmi_units) \
+            if project is not None and project.hmi_variables else []
+        title = project.name if project is not None else "stplc"
+        return Monitor(machine, title, duration_ns, hmi, realtime=args.realtime)
+    if not args.realtime and sys.stderr.isatty():
+        return Progress(duration_ns)
+    return nullcontext()
+
+
+def _run_default_scenario(scenario, machine, watcher=None) -> tuple[int, str]:
     """`stplc run DIR` of a project that names a scenario: run the loaded scenario on the
     machine (with the run's trace) and print its failures. Returns the exit status (1 if
-    it failed) and the pass/fail line, which the run prints last, after the task table."""
+    it failed) and the pass/fail line, which the run prints last, after the task table.
+    `watcher` (a monitor or progress bar) observes the run and shows the failures."""
     from .scenario import ScenarioError, bind_scenario, run_bound
 
     try:
         bound = bind_scenario(scenario, machine)
     except ScenarioError as exc:
         return 1, str(exc)
-    result = run_bound(*bound)
+    result = run_bound(*bound, observer=watcher.observe if watcher is not None else None)
     for failure in result.failures:
         print(f"  {failure}", file=sys.stderr)
+        if hasattr(watcher, "problem"):
+            watcher.problem(str(failure))
     verdict = "passed" if result.passed else f"failed ({len(result.failures)} expectations)"
     return (0 if result.passed else 1), (f"scenario '{result.name}' ({scenario.path}): "
                                          f"{verdict}, {result.duration_s:g} s of virtual time")

@@ -58,6 +58,7 @@ class Project:
     trace_period_ns: Optional[int] = None
     speed_reference: dict[str, Any] = field(default_factory=dict)
     hmi_variables: list[str] = field(default_factory=list)
+    hmi_units: dict[str, str] = field(default_factory=dict)      # variable -> unit
     scenario: Optional[str] = None
 
     def coupling(self, program: Any) -> Any:
@@ -110,11 +111,19 @@ def load_project(path: Path) -> Project:
           {"signal", "run", "estop", "estop_when", "target", "run_limits", "stop_limits",
            "estop_limits"})
     hmi = _table(path, data, "hmi")
-    _only(path, hmi, "hmi", {"variables"})
+    _only(path, hmi, "hmi", {"variables", "units"})
+    units = hmi.get("units", {})
+    if not isinstance(units, dict) or not all(isinstance(u, str) for u in units.values()):
+        raise ProjectError(f"{path}: error: [hmi] units must be a table of variable = \"unit\"")
     variables = hmi.get("variables", [])
     if not isinstance(variables, list) or not all(isinstance(v, str) for v in variables):
         raise ProjectError(f"{path}: error: [hmi] variables must be a list of names")
     result.hmi_variables = variables
+    unknown = sorted(set(units) - set(variables))
+    if unknown:
+        raise ProjectError(f"{path}: error: [hmi] units: '{unknown[0]}' is not one of the "
+                           "[hmi] variables")
+    result.hmi_units = dict(units)
     scenario = project.get("scenario")
     if scenario is not None:
         if not isinstance(scenario, str) or not (path.parent / scenario).is_file():

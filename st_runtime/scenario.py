@@ -141,6 +141,18 @@ class Action:
     parameters: dict[str, float] = field(default_factory=dict)
     channel: dict[str, dict[str, Any]] = field(default_factory=dict)   # address → faults
 
+    def describe(self) -> str:
+        """One line for a monitor: `#3 at 10s: set GLOBALS.hmiRun = True`."""
+        parts = [f"set {k} = {v}" for k, v in self.set.items()]
+        if self.ramp is not None:
+            parts.append(f"ramp {self.ramp['target']} to {self.ramp['to']}")
+        parts += [f"force {k} = {v}" for k, v in self.force.items()]
+        parts += [f"unforce {k}" for k in self.unforce]
+        parts += [f"plant {k} = {v}" for k, v in self.plant.items()]
+        parts += [f"parameter {k} = {v}" for k, v in self.parameters.items()]
+        parts += [f"channel {k} {v}" for k, v in self.channel.items()]
+        return f"#{self.index} at {_seconds(self.at_ns)}: " + ", ".join(parts)
+
 
 @dataclass
 class Expectation:
@@ -938,18 +950,22 @@ def bind_scenario(scenario: Scenario, machine: Any, update_golden: bool = False)
 
 
 def run_bound(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
-              trace_dir: Optional[str | Path] = None,
-              update_golden: bool = False) -> ScenarioResult:
+              trace_dir: Optional[str | Path] = None, update_golden: bool = False,
+              observer: Optional[Callable[[int, Optional[str]], None]] = None
+              ) -> ScenarioResult:
     """Run a bound scenario (see bind_scenario); the machine's trace is closed at the end,
-    also when a fault or Ctrl-C ends the run."""
+    also when a fault or Ctrl-C ends the run. `observer(now_ns, step)`, if given, is
+    called after every sample step with the virtual time and the last action applied (a
+    monitor's hook: it may pause, or raise to stop the run)."""
     try:
-        return _run(scenario, binding, sample, plant_ns, trace_dir, update_golden)
+        return _run(scenario, binding, sample, plant_ns, trace_dir, update_golden, observer)
     finally:
         binding.machine.close()
 
 
 def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
-         trace_dir: Optional[str | Path], update_golden: bool = False) -> ScenarioResult:
+         trace_dir: Optional[str | Path], update_golden: bool = False,
+         observer: Optional[Callable[[int, Optional[str]], None]] = None) -> ScenarioResult:
     machine = binding.machine
     forced = binding.forced
     plant_step = machine.plant_step
@@ -978,10 +994,12 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
     fault_ns: Optional[int] = None
     started = time.perf_counter()
     now = 0
+    step: Optional[str] = None
     steps = scenario.duration_ns // sample + 1
     for _ in range(steps):
         while pending and pending[0][0].at_ns <= now:
             action, writes = pending.pop(0)
+            step = action.describe()
             for write in writes:
                 write()
             if action.ramp is not None:
@@ -1007,6 +1025,8 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
             for value in islice(recent, max(0, len(recent) - new), None):
                 scans[name].append((stamp, value))   # scan start within this step
         now += sample
+        if observer is not None:
+            observer(now, step)
     host_s = time.perf_counter() - started
 
     failures: list[Failure] = []

@@ -55,7 +55,7 @@ def test_the_d_a_holds_between_regulator_writes_and_the_a_d_is_sampled(tmp_path)
     project = tmp_path / "proj"
     shutil.copytree(WINDER, project)
     text = (project / "stplc.toml").read_text()
-    (project / "stplc.toml").write_text(text.replace('"GLOBALS.hmiEPVoltage", ', '"Regulator.aiTensionRaw", '))
+    (project / "stplc.toml").write_text(text.replace('"GLOBALS.hmiEPVoltage", "GLOBALS.hmiTension", "%IW0"', '"Regulator.aiTensionRaw", "GLOBALS.hmiTension", "%IW0"'))
     trace = tmp_path / "t.csv"
     r = stplc("run", str(project), "--duration", "1s", "--trace", str(trace))
     assert r.returncode == 0, r.stderr

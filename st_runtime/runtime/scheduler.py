@@ -28,24 +28,27 @@ from . import clock as _clock
 from .faults import PlcFault, WatchdogFault
 
 INFINITY = math.inf
+REANCHOR_AFTER_NS = 100_000_000
+"""A paced run that starts this long (wall) after the previous one ended sets its time
+base anew: the gap was a pause, not lateness to catch up on."""
 
 
 class _Spread:
     """Count, min, max, mean and p99 of a stream of durations in bounded memory: exact
     min/max/mean, the p99 from a histogram with buckets 1 % wide (deterministic), and the
-    latest `KEEP` values (for inspection and tests). A 24 h run of a 1 ms task adds no
+    latest `keep` values (default KEEP; for inspection, tests and scenario checks). A 24 h run of a 1 ms task adds no
     memory."""
 
     KEEP = 10_000
     _STEP = math.log(1.01)
 
-    def __init__(self) -> None:
+    def __init__(self, keep: int = KEEP) -> None:
         self.count = 0
         self.total = 0
         self.low: Optional[int] = None
         self.high: Optional[int] = None
         self.last: Optional[int] = None
-        self.recent: deque[int] = deque(maxlen=self.KEEP)
+        self.recent: deque[int] = deque(maxlen=keep)
         self.buckets: dict[int, int] = {}
 
     def add(self, value: int) -> None:
@@ -92,17 +95,26 @@ class TaskStats:
     jitter_max_ns: Optional[int] = None
     exec: _Spread = field(default_factory=_Spread)
     host: _Spread = field(default_factory=_Spread)
+    # exec less the scans of the tasks that preempted it (no list of recent values)
+    own: _Spread = field(default_factory=lambda: _Spread(keep=0))
+    busy_ns: int = 0                                 # total execution time, own only
 
     @property
     def exec_ns(self) -> list[int]:
         """The latest execution times (up to _Spread.KEEP of them)."""
         return list(self.exec.recent)
 
-    def record(self, exec_ns: int, host_ns: int, jitter_ns: int) -> None:
-        """Add one completed scan."""
+    def record(self, exec_ns: int, host_ns: int, jitter_ns: int,
+               own_ns: Optional[int] = None) -> None:
+        """Add one completed scan: its execution time (start to end, preemptions
+        included), host time, start jitter, and its own time (without the scans of the
+        tasks that preempted it; default: all of exec)."""
+        own_ns = exec_ns if own_ns is None else own_ns
         self.cycles += 1
         self.exec.add(exec_ns)
         self.host.add(host_ns)
+        self.own.add(own_ns)
+        self.busy_ns += own_ns
         if self.jitter_min_ns is None or jitter_ns < self.jitter_min_ns:
             self.jitter_min_ns = jitter_ns
         if self.jitter_max_ns is None or jitter_ns > self.jitter_max_ns:
@@ -113,7 +125,7 @@ class TaskStats:
         out: dict[str, Any] = {"cycles": self.cycles, "overruns": self.overruns,
                                "jitter_min_us": _us(self.jitter_min_ns),
                                "jitter_max_us": _us(self.jitter_max_ns)}
-        for key, spread in (("exec", self.exec), ("host", self.host)):
+        for key, spread in (("exec", self.exec), ("own", self.own), ("host", self.host)):
             out.update({f"{key}_{name}_us": value for name, value in spread.summary().items()})
         return out
 
@@ -166,6 +178,7 @@ class Cpu:
         self.t = 0                       # virtual time, ns (virtual clock only)
         self.due = INFINITY              # read by compiled code at each statement boundary
         self.running: list[Task] = []
+        self.nested_ns: list[int] = []   # per running scan: time taken by scans inside it
 
     def clock(self) -> int:
         """Wall-clock time in ns since the run started (real time only)."""
@@ -190,6 +203,8 @@ class Scheduler:
         self.origin_ns = time.perf_counter_ns()
         self.end: float = INFINITY
         self.position_ns = 0   # where the previous run ended, in this scheduler's time
+        self._wall_end_ns: Optional[int] = None      # when (wall) the previous run ended
+        self._anchored_speed: Optional[float] = None  # the speed origin_ns was set for
         self.want_fifo = False  # real time: ask for SCHED_FIFO (opt-in: it can starve the host)
         self.fifo = False       # whether it was granted
         for task in self.tasks:
@@ -217,9 +232,15 @@ class Scheduler:
         # scenario's sample instants would drift off the task periods).
         start = self.position_ns
         if self.realtime or self.speed:
-            # The wall clock counts from here, so that its 'now' goes on where the
-            # previous run stopped.
-            self.origin_ns = time.perf_counter_ns() - int(start / (self.speed or 1.0))
+            # Runs in slices (a scenario's sample steps, a monitor's refreshes) keep one
+            # time base, so that the pace holds across them; it is set anew only at the
+            # first run, after a change of speed, and after a pause between runs (the
+            # clock then goes on where the previous run stopped, with no catching up).
+            wall = time.perf_counter_ns()
+            paused = self._wall_end_ns is None or wall - self._wall_end_ns > REANCHOR_AFTER_NS
+            if paused or self.speed != self._anchored_speed:
+                self.origin_ns = wall - int(start / (self.speed or 1.0))
+                self._anchored_speed = self.speed
         end = self.end = start + duration_ns
         if self.realtime:
             gc.disable()   # no collector pauses inside deadlines; collected when idle
@@ -237,6 +258,8 @@ class Scheduler:
                     continue
                 upcoming = min((t.next_due for t in self.tasks), default=INFINITY)
                 if upcoming >= end:
+                    if self.realtime or self.speed:
+                        self._idle_until(end)      # a paced run lasts its whole duration
                     break
                 self._idle_until(upcoming)
         finally:
@@ -245,6 +268,7 @@ class Scheduler:
         if not self.realtime:
             self.cpu.t = max(self.cpu.t, end)
         self.position_ns = end
+        self._wall_end_ns = time.perf_counter_ns()
 
     def run_due(self, below_priority: float) -> None:
         """Run the due tasks of higher priority (lower number) than `below_priority`."""
@@ -286,6 +310,7 @@ class Scheduler:
         host_start = time.perf_counter_ns()
         task.clock.now_ns = int(start)
         cpu.running.append(task)
+        cpu.nested_ns.append(0)
         self._update_due(task.priority)
         previous_clock = _clock.ACTIVE
         _clock.activate(task.clock)
@@ -295,10 +320,14 @@ class Scheduler:
             task.scan()
         finally:
             cpu.running.pop()
+            nested = cpu.nested_ns.pop()
             _clock.activate(previous_clock)
         end = self.now()
         exec_ns = int(end - start)
-        task.stats.record(exec_ns, time.perf_counter_ns() - host_start, int(start - due))
+        if cpu.nested_ns:
+            cpu.nested_ns[-1] += exec_ns      # the scan this one preempted loses that time
+        task.stats.record(exec_ns, time.perf_counter_ns() - host_start, int(start - due),
+                          exec_ns - nested)
         self._next_due(task, due, end)
         self._check_watchdog(task, exec_ns)
         self._update_due(cpu.running[-1].priority if cpu.running else math.inf)

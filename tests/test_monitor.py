@@ -1,0 +1,287 @@
+"""The terminal scan-time monitor (st_runtime/monitor.py): the view as a pure function of
+a snapshot against golden text at 80 columns, the snapshot of a real run, the live loop
+under a pseudo-terminal (keys, clean quit), the plain-text fallback and the progress bar
+(off when not a terminal), and the scheduler's own-time statistic it shows."""
+
+from __future__ import annotations
+
+import io
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+
+from st_runtime.monitor import (PACES, HmiView, Monitor, MonitorQuit, Snapshot, TaskView,
+                                format_value, hmi_entries, render_text, run_observed,
+                                sparkline)
+
+from conftest import ROOT
+
+GOLDEN = ROOT / "tests" / "golden" / "monitor"
+WINDER = ROOT / "programs" / "winder"
+
+
+def stplc(*args: str, **kw) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "st_runtime", *args], capture_output=True,
+                          text=True, cwd=ROOT, **kw)
+
+
+def task(name, kind="cyclic", interval=10_000.0, priority=0, **stats) -> TaskView:
+    fields = dict(state="waiting", cycles=1000, last_us=580.0, mean_us=584.0, min_us=580.0,
+                  max_us=600.0, p99_us=600.0, own_max_us=600.0, own_mean_us=584.0,
+                  jitter_min_us=0.0, jitter_max_us=0.0, overruns=0,
+                  watchdog_margin_us=9400.0, load_share=0.058)
+    fields.update(stats)
+    return TaskView(name, kind, interval, priority, **fields)
+
+
+SNAPSHOT = Snapshot(
+    title="winder", now_s=123.45, duration_s=200.0, clock="virtual, paced ×5",
+    realtime_factor=4.98, paused=False,
+    tasks=(task("Interrupt"),
+           task("Control", interval=50_000.0, priority=1, cycles=200, last_us=3810.0,
+                mean_us=3909.9, min_us=3610.0, max_us=3930.0, p99_us=3930.0,
+                own_max_us=3930.0, own_mean_us=3909.9, jitter_min_us=580.0,
+                jitter_max_us=580.0, watchdog_margin_us=46070.0, load_share=0.078),
+           task("MainTask", interval=20_000.0, priority=2, state="ready", cycles=500,
+                last_us=1665.0, mean_us=2300.0, min_us=1665.0, max_us=6250.0, p99_us=6000.0,
+                own_max_us=1685.0, own_mean_us=1665.1, jitter_min_us=580.0,
+                jitter_max_us=4510.0, overruns=2, watchdog_margin_us=-250.0,
+                load_share=0.083)),
+    hmi=(HmiView("GLOBALS.hmiTension", "801.5", "N", (790.0, 805.0, 800.0, 801.5)),
+         HmiView("GLOBALS.hmiSpeed", "25", "m/s", (24.0, 24.9, 25.0, 25.0)),
+         HmiView("GLOBALS.hmiMachineState", "Running", "", (2.0, 2.0, 2.0, 2.0))),
+    step="#3 at 10s: set GLOBALS.hmiRun = True",
+    problems=("programs/winder/tension_regulator.st:120:9: fault: division by zero",))
+
+
+def test_the_view_of_a_snapshot_matches_the_golden_text_at_80_columns():
+    text = render_text(SNAPSHOT, width=80)
+    golden = GOLDEN / "snapshot_80.txt"
+    if os.environ.get("STPLC_UPDATE_GOLDEN"):
+        golden.write_text(text, encoding="utf-8")
+    assert text == golden.read_text(encoding="utf-8")
+    lines = text.splitlines()
+    assert max(len(line) for line in lines) <= 80 and len(lines) <= 24   # an 80×24 terminal
+
+
+def test_a_paused_snapshot_says_so_and_shows_no_key_help_off_a_terminal():
+    from dataclasses import replace
+
+    text = render_text(replace(SNAPSHOT, paused=True, keys=False, problems=()), width=80)
+    assert "PAUSED" in text.splitlines()[0]
+    assert "q quit" not in text and "fault" not in text
+
+
+@pytest.mark.parametrize("values, expected", [
+    ([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0], "▁▂▃▄▅▆▇█"),
+    ([5.0, 5.0, 5.0], "▁▁▁"),
+    ([], ""),
+    ([1.0, float("nan"), 3.0], "▁█"),
+])
+def test_sparkline(values, expected):
+    assert sparkline(values) == expected
+
+
+def test_sparkline_keeps_the_last_values():
+    assert sparkline(list(range(100)), width=4) == "▁▃▆█"
+
+
+@pytest.mark.parametrize("value, shown", [
+    (True, "TRUE"), (False, "FALSE"), (801.4567, "801.5"), (25.0, "25"), (0.0, "0"),
+    (3.0396, "3.04"), (float("nan"), "-"), (42, "42")])
+def test_format_value(value, shown):
+    assert format_value(value) == shown
+
+
+def winder_machine():
+    from st_runtime.machine import Machine
+    from st_runtime.project import load_project
+    from st_runtime.runtime.program import load
+
+    project = load_project(WINDER / "stplc.toml")
+    program = load(project.sources, timing="virtual", profile=project.cpu)
+    program.task_model()
+    return project, program, Machine(program, project.coupling(program))
+
+
+def test_the_snapshot_of_a_virtual_run_shows_tasks_hmi_units_and_enum_names():
+    project, program, machine = winder_machine()
+    out = io.StringIO()                        # not a terminal: plain-text summaries
+    hmi = hmi_entries(machine, project.hmi_variables, project.hmi_units)
+    with Monitor(machine, "winder", 2_000_000_000, hmi, out=out) as monitor:
+        run_observed(machine, 2_000_000_000, monitor.observe)
+        monitor.finish("done")
+    shot = monitor.snapshot()
+    assert shot.now_s == 2.0 and [t.name for t in shot.tasks] == ["Interrupt", "Control", "MainTask"]
+    interrupt, control, main = shot.tasks
+    assert (interrupt.cycles, control.cycles, main.cycles) == (200, 40, 100)
+    assert control.max_us == 3650.0 and control.watchdog_margin_us == 50_000 - 3650.0
+    assert 0.0 < control.load_share < 0.1
+    hmi_by_name = {h.name: h for h in shot.hmi}
+    assert hmi_by_name["GLOBALS.hmiTension"].unit == "N"
+    assert hmi_by_name["GLOBALS.hmiMachineState"].value == "EStop"   # an enum by its name
+    assert hmi_by_name["GLOBALS.hmiModeRequest"].value == "Auto"
+    text = out.getvalue()
+    assert text.count("winder  t = ") >= 2             # the first and the final summary
+    assert "t = 2.00 s / 2 s" in text and "step done" in text
+
+
+def test_pace_keys_step_through_the_paces():
+    project, program, machine = winder_machine()
+    monitor = Monitor(machine, "winder", None, out=io.StringIO())
+    scheduler = program.task_model()
+    assert scheduler.speed is None                       # unpaced virtual time
+    monitor._change_pace(-1)
+    assert scheduler.speed == PACES[-2]
+    monitor._change_pace(+1)
+    assert scheduler.speed is None
+    scheduler.speed = 1.0
+    monitor._change_pace(+1)
+    assert scheduler.speed == 2.0
+    for _ in range(len(PACES)):
+        monitor._change_pace(-1)
+    assert scheduler.speed == PACES[0]
+
+
+def test_own_scan_time_leaves_out_the_preempting_scans(tmp_path):
+    """A 20 ms task whose scan (4 ms modelled) is preempted by a 1 ms interrupt: its scan
+    time counts the interrupt scans inside it, its own time does not."""
+    from st_runtime.runtime.cost import CostProfile
+    from st_runtime.runtime.program import load
+
+    source = """
+PROGRAM Fast
+VAR n : INT; END_VAR
+n := n + 1;
+END_PROGRAM
+PROGRAM Slow
+VAR i, s : INT; END_VAR
+FOR i := 1 TO 40 DO
+    s := s + i;
+END_FOR
+END_PROGRAM
+CONFIGURATION C
+    TASK Tick (INTERVAL := T#1ms, PRIORITY := 0);
+    TASK Work (INTERVAL := T#20ms, PRIORITY := 1);
+    PROGRAM F WITH Tick : Fast;
+    PROGRAM S WITH Work : Slow;
+END_CONFIGURATION
+"""
+    profile = CostProfile("test", statement_ns=50_000, call_ns=0, io_ns=0, scan_overhead_ns=0)
+    path = tmp_path / "preempted.st"
+    path.write_text(source)
+    program = load([str(path)], timing="virtual", profile=profile)
+    scheduler = program.run_tasks(100_000_000)
+    tick, work = scheduler.tasks
+    s = work.stats.summary()
+    assert s["exec_max_us"] > s["own_max_us"]                      # interrupted
+    interrupts_inside = (s["exec_max_us"] - s["own_max_us"]) / tick.stats.summary()["exec_max_us"]
+    assert interrupts_inside == pytest.approx(round(interrupts_inside))   # whole tick scans
+    assert tick.stats.summary()["own_max_us"] == tick.stats.summary()["exec_max_us"]
+
+
+def test_monitor_and_dump_json_do_not_mix():
+    r = stplc("run", "programs/winder", "--monitor", "--dump-json", "--duration", "1s")
+    assert r.returncode == 2 and "--monitor" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_monitor_needs_a_configuration(tmp_path):
+    plain = tmp_path / "p.st"
+    plain.write_text("PROGRAM P\nVAR x : INT; END_VAR\nx := x + 1;\nEND_PROGRAM\n")
+    r = stplc("monitor", str(plain))
+    assert r.returncode == 2 and "CONFIGURATION" in r.stderr
+
+
+def test_monitor_off_a_terminal_prints_plain_summaries_and_the_task_table():
+    r = stplc("monitor", "programs/winder", "--duration", "3s")
+    assert r.returncode == 0, r.stderr
+    assert "winder  t = 3.00 s / 3 s" in r.stdout and "hmiTension" in r.stdout
+    assert "\x1b[" not in r.stdout                    # no terminal control codes
+    assert "task statistics" in r.stderr
+
+
+def test_no_progress_bar_when_stderr_is_not_a_terminal():
+    r = stplc("run", "programs/winder", "--duration", "2s")
+    assert r.returncode == 0 and "virtual time" not in r.stderr and "\x1b[" not in r.stderr
+
+
+def _run_in_pty(args: list[str], keys: list[tuple[float, bytes]], rows=24, cols=80):
+    """Run stplc under a pseudo-terminal of rows×cols, send `keys` after the given delays
+    (s), and return (exit status, everything it wrote)."""
+    import fcntl
+    import pty
+    import select
+    import struct
+    import termios
+
+    master, slave = pty.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", rows, cols, 0, 0))
+    env = dict(os.environ, TERM="xterm-256color", COLUMNS=str(cols), LINES=str(rows))
+    def controlling_terminal() -> None:      # in the child: the pty is its terminal, so
+        os.setsid()                          # Ctrl-C there sends it SIGINT
+        fcntl.ioctl(0, termios.TIOCSCTTY, 0)
+
+    proc = subprocess.Popen([sys.executable, "-m", "st_runtime", *args], stdin=slave,
+                            stdout=slave, stderr=slave, env=env, cwd=ROOT, close_fds=True,
+                            preexec_fn=controlling_terminal)
+    os.close(slave)
+    out = b""
+
+    def pump(seconds: float) -> None:
+        nonlocal out
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            if select.select([master], [], [], 0.05)[0]:
+                try:
+                    out += os.read(master, 65536)
+                except OSError:
+                    return
+
+    try:
+        for delay, key in keys:
+            pump(delay)
+            os.write(master, key)
+        pump(1.5)
+        status = proc.wait(timeout=20)
+        pump(0.2)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        os.close(master)
+    return status, out.decode(errors="replace")
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="needs a pseudo-terminal")
+def test_the_live_monitor_under_a_terminal_pauses_and_quits_cleanly_on_q(tmp_path):
+    trace = tmp_path / "t.csv"
+    status, screen = _run_in_pty(["monitor", "programs/winder", "--duration", "600s",
+                                  "--speed", "20", "--trace", str(trace)],
+                                 [(2.5, b" "), (0.8, b"q")])
+    assert status == 0, screen[-2000:]
+    assert "Interrupt" in screen and "Control" in screen and "MainTask" in screen
+    assert "hmiTension" in screen and "PAUSED" in screen
+    assert "stopped by the operator at t = " in screen
+    assert "task statistics" in screen                 # the summary after the live view
+    rows = trace.read_text().splitlines()
+    assert rows[0].startswith("time,") and len(rows) > 100   # the trace was flushed
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="needs a pseudo-terminal")
+def test_a_progress_bar_on_a_terminal_for_a_run_without_the_monitor():
+    status, screen = _run_in_pty(["run", "programs/winder", "--duration", "60s",
+                                  "--speed", "30"], [])
+    assert status == 0
+    assert "virtual time" in screen and "/ 60 s" in screen
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="needs a pseudo-terminal")
+def test_ctrl_c_under_the_monitor_ends_cleanly(tmp_path):
+    trace = tmp_path / "t.csv"
+    status, screen = _run_in_pty(["monitor", "programs/winder", "--duration", "600s",
+                                  "--speed", "20", "--trace", str(trace)], [(2.0, b"\x03")])
+    assert status == 130, screen[-2000:]
+    assert "stplc: interrupted" in screen and "Traceback" not in screen
+    assert len(trace.read_text().splitlines()) > 100
