@@ -14,7 +14,7 @@ script prints the first difference and exits 1.
 
 It prints µs per scan of the compiled program (through `Program.run`, so the runtime's
 per-scan bookkeeping is included) and of the twin, their ratio, and the worst ratio
-against the target (issue: ratio <= 2.0 for every program). A program whose `load` fails
+against the target (issue 9: ratio <= 1.5 for every program). A program whose `load` fails
 (e.g. a standard function module not there yet) is reported as skipped.
 """
 
@@ -34,9 +34,10 @@ sys.path.insert(0, str(HERE / "execution"))
 
 import twins  # noqa: E402
 
+from benchmarks.summary import Row, write_rows  # noqa: E402
 from st_runtime.runtime.program import LoadError, Program, load  # noqa: E402
 
-TARGET = 2.0
+TARGET = 1.5              # issue 9 (issue 3 asked for 2.0)
 MIN_SECONDS = 0.5          # each side's timed measurement lasts at least this long
 INTERVAL_MS = 10           # the task interval of both sides (the Program's default)
 
@@ -184,6 +185,8 @@ def main(argv: Optional[list[str]] = None) -> int:
     parser.add_argument("--warmup", type=int, default=20, help="warm-up scans (default 20)")
     parser.add_argument("--blocks", type=int, default=10,
                         help="interleaved blocks per measurement (default 10)")
+    parser.add_argument("--summary-json", metavar="PATH",
+                        help="write the ratios for `python -m benchmarks`")
     args = parser.parse_args(argv)
     if args.scans is not None and args.scans < 1:
         parser.error("--scans must be at least 1")
@@ -226,6 +229,8 @@ def main(argv: Optional[list[str]] = None) -> int:
     verdict = "meets" if worst[3] <= TARGET else "does NOT meet"
     print(f"worst ratio: {worst[3]:.2f} ({worst[0]}): {verdict} the target ratio <= "
           f"{TARGET:.1f}{note}")
+    write_rows(args.summary_json, [Row("execution", f"{r[0]}: compiled / hand-written twin",
+                                       r[3], "ratio", f"<= {TARGET}") for r in measured])
     return 0
 
 

@@ -3,7 +3,7 @@
 pseudo-terminal of 80×24, side by side, several times; prints the wall times and their
 ratio (the median of the repetitions).
 
-    python benchmarks/monitor_overhead.py [--repeat N]
+    python benchmarks/monitor_overhead.py [--repeat N] [--summary-json PATH]
 """
 
 from __future__ import annotations
@@ -22,6 +22,10 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from benchmarks.summary import Row, write_rows  # noqa: E402
+
 ENDED = b"the run has ended"
 
 
@@ -53,6 +57,7 @@ def timed_in_terminal(args: list[str], until: bytes | None) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--summary-json", metavar="PATH")
     args = parser.parse_args()
     ratios = []
     for _ in range(args.repeat):
@@ -61,6 +66,8 @@ def main() -> None:
         ratios.append(watched / plain)
         print(f"run {plain:.2f} s   monitor {watched:.2f} s   ratio {watched / plain:.3f}")
     print(f"median ratio monitor/run: {statistics.median(ratios):.3f}")
+    write_rows(args.summary_json, [Row("monitor", "monitored / plain run, wall time",
+                                       statistics.median(ratios), "ratio", "")])
 
 
 if __name__ == "__main__":

@@ -2,7 +2,7 @@
 CONFIGURATION) and as the only, highest-priority task of a CONFIGURATION (virtual time:
 every statement accounts its modelled cost; nothing can preempt them, so no checks).
 
-    python benchmarks/task_overhead.py [--scans N]
+    python benchmarks/task_overhead.py [--scans N] [--summary-json PATH]
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from benchmarks.summary import Row, write_rows  # noqa: E402
 from st_runtime.runtime.program import load  # noqa: E402
 
 CONFIG = """CONFIGURATION Bench RESOURCE R ON PLC
@@ -46,7 +47,9 @@ def per_scan_us(program, scans: int) -> float:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scans", type=int, default=300)
+    ap.add_argument("--summary-json", metavar="PATH")
     args = ap.parse_args()
+    rows = []
     config = Path(tempfile.mkdtemp()) / "config.st"
     config.write_text(CONFIG)
     print(f"{'program':10s} {'plain µs':>10s} {'in a task µs':>13s} {'ratio':>6s}")
@@ -57,6 +60,8 @@ def main() -> int:
         tasked.namespace["CPU"] = _IdleCpu()
         a, b = per_scan_us(plain, args.scans), per_scan_us(tasked, args.scans)
         print(f"{name:10s} {a:10.1f} {b:13.1f} {b / a:6.2f}")
+        rows.append(Row("task model", f"{name}: in a task / plain", b / a, "ratio", ""))
+    write_rows(args.summary_json, rows)
     return 0
 
 

@@ -203,10 +203,9 @@ class Machine:
             raise TraceError(f"trace column '{name}': no program instance '{instance}' "
                              f"(instances: {', '.join(self.program.instances)}, GLOBALS)") from None
         try:
-            view.read(path)
+            return view.reader(path)
         except KeyError:
             raise TraceError(f"trace column '{name}': '{instance}' has no variable '{path}'") from None
-        return lambda: view.read(path)
 
     # ---------------------------------------------------------------- running
 

@@ -96,7 +96,7 @@ class Snapshot:
     paused: bool
     tasks: tuple[TaskView, ...]
     hmi: tuple[HmiView, ...] = ()
-    step: Optional[str] = None        # the scenario's last action
+    step: Optional[str] = None        # the scenario's last action, or the verdict at the end
     problems: tuple[str, ...] = ()    # faults, failed expectations (shown in red)
     keys: bool = True                 # whether the key help applies (a terminal)
 
@@ -222,7 +222,7 @@ def render(snapshot: Snapshot) -> Any:
             hmi.add_row(*cells)
         parts.append(hmi)
     if snapshot.step:
-        parts.append(Text(f"step {snapshot.step}", overflow="ellipsis", no_wrap=True))
+        parts.append(Text(snapshot.step, overflow="ellipsis", no_wrap=True))
     for problem in snapshot.problems:
         parts.append(Text(problem, style="bold red"))
     if snapshot.keys:
@@ -293,19 +293,23 @@ class _Keys:
         return keys
 
 
-def _draw_screen(out: TextIO, snapshots: Any) -> None:
-    """The full-screen view: a rich Live on `out`, redrawn for every snapshot received
-    until None arrives."""
-    import signal
-
+def _full_screen(out: TextIO) -> Any:
+    """A rich Live on the alternate screen of terminal `out`, redrawn only when told."""
     from rich.console import Console
     from rich.live import Live
+
+    return Live(console=Console(file=out), screen=True, auto_refresh=False,
+                redirect_stdout=False, redirect_stderr=False)
+
+
+def _draw_screen(out: TextIO, snapshots: Any) -> None:
+    """The full-screen view, redrawn for every snapshot received until None arrives."""
+    import signal
 
     # Ctrl-C reaches the whole process group; the run's process handles it and then
     # closes this view, which must not die half-way through a frame.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    with Live(console=Console(file=out), screen=True, auto_refresh=False,
-              redirect_stdout=False, redirect_stderr=False) as live:
+    with _full_screen(out) as live:
         while True:
             snapshot = snapshots.recv()
             if snapshot is None:
@@ -332,11 +336,7 @@ class _Screen:
             self.process.start()
             receive.close()
         else:
-            from rich.console import Console
-            from rich.live import Live
-
-            self.live = Live(console=Console(file=out), screen=True, auto_refresh=False,
-                             redirect_stdout=False, redirect_stderr=False)
+            self.live = _full_screen(out)
             self.live.__enter__()
 
     def show(self, snapshot: Snapshot) -> None:
@@ -416,7 +416,7 @@ class Monitor:
         self.paused = False
         self.step: Optional[str] = None
         self.problems: list[str] = []
-        self.live: Any = None
+        self.screen: Optional[_Screen] = None
         self._last_draw = 0.0
         self._last_plain = 0.0
         self._rate_mark: Optional[tuple[float, float]] = None   # (wall s, virtual s)
@@ -428,15 +428,15 @@ class Monitor:
     def __enter__(self) -> "Monitor":
         if self.terminal:
             self.keys.__enter__()
-            self.live = _Screen(self.out)
+            self.screen = _Screen(self.out)
         self._rate_mark = (time.perf_counter(), 0.0)
         self.draw(force=True)
         return self
 
     def __exit__(self, *exc: Any) -> None:
-        if self.live is not None:
-            self.live.close()
-            self.live = None
+        if self.screen is not None:
+            self.screen.close()
+            self.screen = None
         if self.keys is not None:
             self.keys.__exit__(*exc)
 
@@ -447,7 +447,7 @@ class Monitor:
         paused. Raises MonitorQuit when `q` is pressed."""
         self.now_ns = now_ns
         if step is not None:
-            self.step = step
+            self.step = f"step {step}"
         if time.perf_counter() - self._last_draw < REFRESH_S:
             return          # called after every sample step: only a clock read until due
         self._handle_keys()
@@ -459,12 +459,13 @@ class Monitor:
             self._rate_mark = (time.perf_counter(), now_ns / 1e9)   # no rate across a pause
 
     def finish(self, verdict: Optional[str] = None) -> None:
-        """The run is over: show the final screen (with `verdict` and any problems). On a
-        terminal it stays until a key is pressed, so a fault can be read."""
+        """The run is over: show the final screen (with `verdict`, e.g. the scenario's
+        pass/fail line, and any problems). On a terminal it stays until a key is pressed,
+        so a fault can be read."""
         if verdict:
             self.step = verdict
         self.draw(force=True)
-        if self.live is not None and self.keys is not None and self.keys.active:
+        if self.screen is not None and self.keys is not None and self.keys.active:
             self.problems.append("the run has ended: press any key")
             self.draw(force=True)
             while not self.keys.read():
@@ -500,8 +501,8 @@ class Monitor:
             return
         self._last_draw = wall
         self._update_rate(wall)
-        if self.live is not None:
-            self.live.show(self.snapshot())
+        if self.screen is not None:
+            self.screen.show(self.snapshot())
         elif force or wall - self._last_plain >= PLAIN_EVERY_S:
             self._last_plain = wall
             self.out.write(render_text(self.snapshot()) + "\n")
@@ -589,10 +590,11 @@ def run_observed(machine: Any, duration_ns: int, observer: Callable[[int, Option
     step = slice_ns or max(machine.sample_period_ns or 10_000_000, 10_000_000)
     done = 0
     try:
-        while done < duration_ns:
-            chunk = min(step, duration_ns - done)
-            machine.advance(chunk)
-            done += chunk
-            observer(done)
+        with machine.program.watchdog:        # armed once, not per slice
+            while done < duration_ns:
+                chunk = min(step, duration_ns - done)
+                machine.advance(chunk)
+                done += chunk
+                observer(done)
     finally:
         machine.close()

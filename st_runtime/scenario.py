@@ -958,7 +958,11 @@ def run_bound(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
     called after every sample step with the virtual time and the last action applied (a
     monitor's hook: it may pause, or raise to stop the run)."""
     try:
-        return _run(scenario, binding, sample, plant_ns, trace_dir, update_golden, observer)
+        # One watchdog for the whole run rather than one per sample step: arming it is
+        # two system calls, which at every 10 ms step cost a tenth of the run.
+        with binding.machine.program.watchdog:
+            return _run(scenario, binding, sample, plant_ns, trace_dir, update_golden,
+                        observer)
     finally:
         binding.machine.close()
 

@@ -53,7 +53,7 @@ SNAPSHOT = Snapshot(
     hmi=(HmiView("GLOBALS.hmiTension", "801.5", "N", (790.0, 805.0, 800.0, 801.5)),
          HmiView("GLOBALS.hmiSpeed", "25", "m/s", (24.0, 24.9, 25.0, 25.0)),
          HmiView("GLOBALS.hmiMachineState", "Running", "", (2.0, 2.0, 2.0, 2.0))),
-    step="#3 at 10s: set GLOBALS.hmiRun = True",
+    step="step #3 at 10s: set GLOBALS.hmiRun = True",
     problems=("programs/winder/tension_regulator.st:120:9: fault: division by zero",))
 
 
@@ -126,7 +126,7 @@ def test_the_snapshot_of_a_virtual_run_shows_tasks_hmi_units_and_enum_names():
     assert hmi_by_name["GLOBALS.hmiModeRequest"].value == "Auto"
     text = out.getvalue()
     assert text.count("winder  t = ") >= 2             # the first and the final summary
-    assert "t = 2.00 s / 2 s" in text and "step done" in text
+    assert "t = 2.00 s / 2 s" in text and "\ndone\n" in text
 
 
 def test_pace_keys_step_through_the_paces():

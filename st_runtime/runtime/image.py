@@ -44,7 +44,8 @@ import operator
 import re
 import struct
 from dataclasses import dataclass, field
-from typing import Any, Iterable, Optional, Union
+from functools import lru_cache
+from typing import Any, Callable, Iterable, Optional, Union
 
 from ..frontend.ast import Location
 from ..semantics.types import ELEMENTARY
@@ -210,11 +211,26 @@ class _Slot:
 def _slot(area: str, size: str, address: Address, type_name: Optional[str]) -> _Slot:
     """Check an address and pick its codec (raw when type_name is None)."""
     address = (address,) if isinstance(address, int) else tuple(address)
+    return _checked_slot(area, size, address, type_name)
+
+
+# Cached: channels and the speed reference reach the image by address at every plant
+# step; parsing and checking the same few addresses each time was a fifth of a run.
+@lru_cache(maxsize=4096)
+def _checked_slot(area: str, size: str, address: tuple[int, ...],
+                  type_name: Optional[str]) -> _Slot:
     area = area.upper()
     size, offset, bit = _shape(area, size.upper(), address)
     text = format_address(area, size, address)
     codec = _RAW[size] if type_name is None else _typed_codec(type_name, size, text)
     return _Slot(text, area, size, offset, bit, codec)
+
+
+@lru_cache(maxsize=4096)
+def _text_slot(text: str, type_name: Optional[str]) -> _Slot:
+    """The slot of an address written as text (cached as `_slot` is)."""
+    area, size, address = parse_address(text)
+    return _slot(area, size, address, type_name)
 
 
 def _location_slot(location: Location, type_name: Optional[str]) -> _Slot:
@@ -299,13 +315,11 @@ class ImageSide:
 
     def read_address(self, text: str, type_name: Optional[str] = None) -> Any:
         """Read an address given as text ('%IW2'); raw unless a type name is given."""
-        area, size, address = parse_address(text)
-        return self._get(_slot(area, size, address, type_name))
+        return self._get(_text_slot(text, type_name))
 
     def write_address(self, text: str, value: Any, type_name: Optional[str] = None) -> None:
         """Write an address given as text ('%QX0.1'); raw unless a type name is given."""
-        area, size, address = parse_address(text)
-        self._put(_slot(area, size, address, type_name), value)
+        self._put(_text_slot(text, type_name), value)
 
     def _get(self, slot: _Slot) -> Any:
         return slot.codec.decode(self._areas[slot.area].read(slot))
@@ -318,21 +332,46 @@ class FieldImage(ImageSide):
     """The field side: what the plant (or I/O hardware) writes for inputs and reads for
     outputs. %M is the same memory as on the task side."""
 
+    def __init__(self, areas: dict[str, _Area]):
+        super().__init__(areas)
+        self._setters: dict[tuple[str, Optional[str]], Callable[[Any], None]] = {}
+
     def set_input(self, address_text: str, value: Any, type_name: Optional[str] = None) -> None:
         """Drive an input: `set_input('%IX0.1', True)`, `set_input('%IW2', 1234)`,
         `set_input('%ID4', 2.5, 'REAL')`. The task sees it after its next latch."""
-        self._require_area(address_text, "I", "set_input")
-        self.write_address(address_text, value, type_name)
+        put = self._setters.get((address_text, type_name))
+        if put is None:
+            slot = _text_slot(address_text, type_name)
+            self._require_area(slot, "I", "set_input")
+            put = self._setters[(address_text, type_name)] = self._setter(slot)
+        put(value)
 
     def get_output(self, address_text: str, type_name: Optional[str] = None) -> Any:
         """Read an output as last flushed by a task: raw unsigned (bool for a bit) when
         type_name is None, else decoded: `get_output('%QW0', 'INT')`."""
-        self._require_area(address_text, "Q", "get_output")
-        return self.read_address(address_text, type_name)
+        slot = _text_slot(address_text, type_name)
+        self._require_area(slot, "Q", "get_output")
+        return self._get(slot)
+
+    def _setter(self, slot: _Slot) -> Callable[[Any], None]:
+        """A function storing a value at `slot`, with the address checked once. The A/D
+        channels drive their inputs at every plant step; this makes that a slice store."""
+        area = self._areas[slot.area]
+        end = area._check(slot)
+        data, codec, text, offset = area.data, slot.codec, slot.text, slot.offset
+        if slot.size == "X":
+            return lambda value: area.write(slot, codec.encode(value, text))
+        width = end - offset
+
+        def put(value: Any) -> None:
+            data[offset:end] = codec.encode(value, text).to_bytes(width, "little")
+
+        return put
 
     @staticmethod
-    def _require_area(address_text: str, area: str, method: str) -> None:
-        if parse_address(address_text)[0] != area:
+    def _require_area(slot: _Slot, area: str, method: str) -> None:
+        address_text = slot.text
+        if slot.area != area:
             raise ValueError(f"{method} takes a %{area} address, not '{address_text}'")
 
 

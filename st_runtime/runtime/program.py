@@ -14,6 +14,7 @@ the timers of scan k (1-based) see (k - 1) × interval.
 
 from __future__ import annotations
 
+import operator
 import signal
 import sys
 import threading
@@ -21,7 +22,7 @@ import time
 import traceback
 from functools import lru_cache
 from types import CodeType
-from typing import Any, Iterable, Optional
+from typing import Any, Callable, Iterable, Optional
 
 from ..compiler.codegen import CompileError, ModuleCode, generate, py_name
 from ..diagnostics import Diagnostic, error
@@ -68,11 +69,11 @@ class Instance:
             raise KeyError(f"no variable '{name}'")
         return sym
 
-    def _resolve(self, path: str) -> tuple[Any, str, T.Type]:
-        """The object holding the last element of `path`, its attribute name, its type."""
+    def _resolve(self, path: str) -> tuple[list[str], T.Type]:
+        """The Python attribute names along `path` and the type at its end."""
         first, *members = path.split(".")
         sym = self._symbol(first)
-        holder, attribute, var_type = self._obj, py_name(sym.name), sym.type
+        attributes, var_type = [py_name(sym.name)], sym.type
         for member in members:
             s = T.strip(var_type)
             if isinstance(s, T.PouInstanceType) and member.upper() in s.pou.vars:
@@ -83,23 +84,34 @@ class Instance:
                 name, inner_type = found.name, found.type
             else:
                 raise KeyError(f"no variable '{path}' ({var_type.name} has no member '{member}')")
-            holder, attribute, var_type = getattr(holder, attribute), py_name(name), inner_type
-        return holder, attribute, var_type
+            attributes.append(py_name(name))
+            var_type = inner_type
+        return attributes, var_type
 
     def type_of(self, name: str) -> T.Type:
         """The ST type of variable (or path) `name`."""
-        return self._resolve(name)[2]
+        return self._resolve(name)[1]
+
+    def reader(self, name: str) -> Callable[[], Any]:
+        """A function that reads variable (or path) `name`, resolved once: what a trace
+        column or a monitor calls at every sample."""
+        get = operator.attrgetter(".".join(self._resolve(name)[0]))
+        obj = self._obj
+        return lambda: get(obj)
 
     def read(self, name: str) -> Any:
         """The run-time value of variable (or path) `name` (any case)."""
-        holder, attribute, _ = self._resolve(name)
-        return getattr(holder, attribute)
+        return operator.attrgetter(".".join(self._resolve(name)[0]))(self._obj)
 
     def write(self, name: str, value: Any) -> None:
         """Set variable (or path) `name` as an HMI or a test would (the value must fit the
         type; a number written to a REAL is rounded to single precision, as a REAL store
         is)."""
-        holder, attribute, var_type = self._resolve(name)
+        attributes, var_type = self._resolve(name)
+        holder = self._obj
+        for attribute in attributes[:-1]:
+            holder = getattr(holder, attribute)
+        attribute = attributes[-1]
         s = T.strip(var_type)
         if isinstance(s, T.Elementary) and s.name == "REAL" and isinstance(value, (int, float)) \
                 and not isinstance(value, bool):

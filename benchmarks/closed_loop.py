@@ -1,0 +1,119 @@
+"""Closed loop: the winder's reference scenario (the default production run: plant at
+10 ms, regulator at 50 ms, main task at 20 ms, in virtual time) through stplc, against a
+minimal hand-written pure-Python loop of the same plant (equations (8)-(12), RK4 at
+10 ms, the same S-curve) and the same PI regulator (Kp 0.001 V/N, Ki 2 1/s, 0..10 V with
+anti-windup, every 5th step), run side by side; medians of several repetitions.
+
+    python benchmarks/closed_loop.py [--repeat N] [--summary-json PATH]
+
+Prints both wall times, the real-time factor of stplc (virtual seconds per wall second)
+and the ratio stplc / hand-written (targets: >= 1000x real time, ratio <= 3).
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from benchmarks.summary import Row, write_rows  # noqa: E402
+from plant.scurve import SCurve, SCurveLimits  # noqa: E402
+from plant.winder import load_params  # noqa: E402
+
+SCENARIO = ROOT / "programs" / "winder" / "scenarios" / "production_run.toml"
+DT = 0.01
+N = 5
+
+
+def stplc_run() -> tuple[float, float]:
+    """(wall s, virtual s) of the production run through the scenario runner."""
+    from st_runtime.scenario import run_scenario
+
+    started = time.perf_counter()
+    result = run_scenario(SCENARIO, project_dir=ROOT / "programs" / "winder")
+    wall = time.perf_counter() - started
+    if not result.passed:
+        raise SystemExit(f"the reference scenario failed: {result.failures[0]}")
+    return wall, result.duration_s
+
+
+def hand_written(duration_s: float) -> tuple[float, float]:
+    """(wall s, final tension N) of the minimal loop: start at 10 s, stop at 130 s."""
+    prm = load_params()
+    kep_tau, inv_tau = prm.K_EP / prm.tau_EP, 1.0 / prm.tau_EP
+    b1j1, r1sq_j1, r1ktb_j1 = prm.B1 / prm.J1, prm.R1 ** 2 / prm.J1, prm.R1 * prm.K_TB / prm.J1
+    ea, inv_l, t0 = prm.E * prm.A, 1.0 / prm.L, prm.t0
+    b2j2, r2sq_j2, r2ktm_j2 = prm.B2 / prm.J2, prm.R2 ** 2 / prm.J2, prm.R2 * prm.K_TM / prm.J2
+    ki_speed, kp_speed = prm.K_I, prm.K_P
+
+    def rates(p, v1, t1, n, v2, volts, ref):
+        return (kep_tau * volts - inv_tau * p,
+                -b1j1 * v1 + r1sq_j1 * t1 - r1ktb_j1 * p,
+                inv_l * (v2 * (ea - t1) - v1 * (ea - t0)),
+                ki_speed * (ref - v2),
+                -b2j2 * v2 - r2sq_j2 * t1 + r2ktm_j2 * (kp_speed * (ref - v2) + n))
+
+    limits = SCurveLimits(25.0, 0.5, 0.25)
+    scurve = SCurve(limits, limits, SCurveLimits(25.0, 2.0, 4.0))
+    p = v1 = t1 = n = v2 = 0.0
+    volts, integral, kp, ki, ts = 0.0, 0.0, 0.001, 2.0, N * DT
+    steps = int(round(duration_s / DT))
+    started = time.perf_counter()
+    for k in range(steps + 1):
+        t = k * DT
+        scurve.command(10.0 <= t < 130.0, 25.0, False)
+        ref = scurve.step(DT) if k else 0.0
+        if k:
+            h = 0.5 * DT
+            a = rates(p, v1, t1, n, v2, volts, ref)
+            b = rates(p + h * a[0], v1 + h * a[1], t1 + h * a[2], n + h * a[3], v2 + h * a[4], volts, ref)
+            c = rates(p + h * b[0], v1 + h * b[1], t1 + h * b[2], n + h * b[3], v2 + h * b[4], volts, ref)
+            d = rates(p + DT * c[0], v1 + DT * c[1], t1 + DT * c[2], n + DT * c[3], v2 + DT * c[4], volts, ref)
+            w = DT / 6.0
+            p += w * (a[0] + 2 * (b[0] + c[0]) + d[0])
+            v1 += w * (a[1] + 2 * (b[1] + c[1]) + d[1])
+            t1 += w * (a[2] + 2 * (b[2] + c[2]) + d[2])
+            n += w * (a[3] + 2 * (b[3] + c[3]) + d[3])
+            v2 += w * (a[4] + 2 * (b[4] + c[4]) + d[4])
+        if k % N == 0:
+            if v2 > 0.2:                                  # regulating while the web moves
+                error = 800.0 - t1
+                prop = kp * error
+                integral = min(max(integral + kp * ki * ts * error, -prop), 10.0 - prop)
+                volts = min(max(prop + integral, 0.0), 10.0)
+            else:
+                volts, integral = 2.0, 2.0                # standstill hold
+    return time.perf_counter() - started, t1
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--summary-json", metavar="PATH")
+    args = ap.parse_args(argv)
+    stplc_walls, hand_walls, virtual = [], [], 0.0
+    for _ in range(args.repeat):
+        wall, virtual = stplc_run()
+        stplc_walls.append(wall)
+        hand_walls.append(hand_written(virtual)[0])
+        print(f"stplc {wall:6.3f} s   hand-written {hand_walls[-1]:6.3f} s   "
+              f"ratio {wall / hand_walls[-1]:5.2f}", flush=True)
+    wall, hand = statistics.median(stplc_walls), statistics.median(hand_walls)
+    factor = virtual / wall
+    print(f"{virtual:g} s of virtual time: stplc {factor:,.0f}x real time, hand-written "
+          f"{virtual / hand:,.0f}x; ratio stplc/hand-written {wall / hand:.2f} (median of "
+          f"{args.repeat})")
+    write_rows(args.summary_json, [
+        Row("closed loop", "real-time factor (winder production run)", factor, "x", ">= 1000"),
+        Row("closed loop", "stplc / hand-written loop", wall / hand, "ratio", "<= 3"),
+    ])
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

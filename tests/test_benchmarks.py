@@ -1,0 +1,34 @@
+"""The benchmark runner (`python -m benchmarks`): its summary rows and one quick run.
+The numbers themselves are the benchmarks' business, never asserted here."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from benchmarks.summary import Row, read_rows, write_rows
+
+from conftest import ROOT
+
+
+@pytest.mark.parametrize("value, target, met", [
+    (1.2, "<= 1.5", True), (1.6, "<= 1.5", False), (1000.0, ">= 1000", True),
+    (999.0, ">= 1000", False), (5.0, "", None)])
+def test_a_row_knows_whether_it_meets_its_target(value, target, met):
+    assert Row("b", "m", value, "x", target).met is met
+
+
+def test_rows_round_trip_through_the_summary_file(tmp_path):
+    rows = [Row("batch", "speed-up", 63.2, "x", ">= 20", "note")]
+    write_rows(str(tmp_path / "s.json"), rows)
+    assert read_rows(str(tmp_path / "s.json")) == rows
+
+
+def test_the_runner_prints_the_summary_table():
+    done = subprocess.run([sys.executable, "-m", "benchmarks", "--quick", "--only", "batch"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    summary = done.stdout.split("=== summary")[1]
+    assert "batch" in summary and "speed-up, 200 operating points together" in summary
