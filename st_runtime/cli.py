@@ -129,6 +129,14 @@ def _add_run_arguments(run: argparse.ArgumentParser) -> None:
                      help="fault TASK when its scan takes longer than TIME (modelled time, "
                           "or wall time with --realtime) N times in a row (default 1); "
                           "may be repeated")
+    run.add_argument("--opcua", type=_endpoint, metavar="[HOST:]PORT",
+                     help="serve the project's HMI variables over OPC UA (asyncua; "
+                          "127.0.0.1 unless a host is given)")
+    run.add_argument("--opcua-all", action="store_true",
+                     help="with --opcua, also every variable of every program instance")
+    run.add_argument("--modbus", type=_endpoint, metavar="[HOST:]PORT",
+                     help="serve the I/O image over Modbus/TCP (pymodbus), mapped as "
+                          "OpenPLC does")
     run.add_argument("--monitor", action="store_true",
                      help="show the live scan-time monitor while running (a plain-text "
                           "summary every few seconds when stdout is not a terminal)")
@@ -181,6 +189,18 @@ def _positive_float(text: str) -> float:
     return value
 
 
+def _endpoint(text: str) -> tuple[str, int]:
+    """`[HOST:]PORT` -> (host, port); the host defaults to 127.0.0.1 (loopback only)."""
+    host, _, port = text.rpartition(":")
+    try:
+        number = int(port)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not [HOST:]PORT") from None
+    if not 0 <= number <= 65535:
+        raise argparse.ArgumentTypeError(f"port {number} is not 0..65535")
+    return host or "127.0.0.1", number
+
+
 def _profiles() -> list[str]:
     from .runtime.cost import PROFILES
 
@@ -230,6 +250,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     status = 0
     scenario = None
     verdict = None          # the default scenario's pass/fail line, printed last
+    link_stats = None       # what the HMI link cost, if it ran
     if project is not None and project.scenario and args.duration is None and not args.realtime \
             and program.timing is not None:
         from .scenario import ScenarioError, load_scenario
@@ -271,7 +292,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
                     return 2
                 task.watchdog_ns, task.watchdog_sensitivity = limit, sensitivity
             length = scenario.duration_ns if scenario is not None else duration
-            with _watcher(machine, project, args, length) as watcher:
+            with _hmi_link(program, project, args) as link, \
+                    _watcher(machine, project, args, length, link) as watcher:
                 try:
                     if scenario is not None:
                         status, verdict = _run_default_scenario(scenario, machine, watcher)
@@ -286,6 +308,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
                     raise
                 if isinstance(watcher, Monitor):
                     watcher.finish(verdict)
+                link_stats = link.stats if link is not None else None
         else:
             if args.duration is not None:
                 cycles = -(-args.duration // args.interval)
@@ -299,6 +322,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
     except PlcFault as fault:
         print(fault.render(), file=sys.stderr)
         status = 2
+    except _HmiLinkError as exc:
+        print(f"stplc: error: {exc}", file=sys.stderr)
+        return 2
     except MonitorQuit:
         now = program.task_model().position_ns / 1e9
         print(f"stplc: stopped by the operator at t = {now:g} s", file=sys.stderr)
@@ -312,6 +338,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     scheduler = program.scheduler
     if scheduler is not None:
         print(_task_table(scheduler, args.realtime), file=sys.stderr)
+        if link_stats is not None:
+            print(_link_line(link_stats), file=sys.stderr)
         if args.stats_json:
             _write_stats(args.stats_json, scheduler)
     if verdict is not None:
@@ -324,9 +352,89 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return status
 
 
-def _watcher(machine, project, args, duration_ns: int):
-    """What watches the run: the monitor (--monitor), a progress bar (a virtual-time run
-    on a terminal), or nothing; a context manager yielding it (or None)."""
+class _HmiLinkError(Exception):
+    """The HMI link could not start (no hmi extra, a port in use, ...)."""
+
+
+def _hmi_link(program, project, args):
+    """The OPC UA and Modbus servers the command line asks for, as a context manager
+    yielding the exchange (or None): started before the run, stopped after it."""
+    from contextlib import contextmanager, nullcontext
+
+    if not (args.opcua or args.modbus):
+        return nullcontext()
+
+    @contextmanager
+    def serving():
+        from .hmi_link.exchange import Exchange, all_variables, hmi_variables
+
+        names = list(project.hmi_variables) if project is not None else []
+        if args.opcua_all:
+            names += [n for n in all_variables(program) if n not in names]
+        exchange = Exchange(hmi_variables(program, names,
+                                          project.hmi_units if project else {},
+                                          project.hmi_writable if project else []))
+        exchange.attach(program)
+        servers = []
+        try:
+            if args.opcua:
+                from .hmi_link.opcua import OpcUaServer
+                servers.append(OpcUaServer(exchange, *args.opcua,
+                                           name=project.name if project else "stplc",
+                                           security=_opcua_security(project)))
+            if args.modbus:
+                from .hmi_link.modbus import ModbusServer
+                servers.append(ModbusServer(exchange, *args.modbus))
+            for server in servers:
+                server.start()
+        except ImportError as exc:
+            raise _HmiLinkError(f"the HMI link needs the hmi extra (pip install "
+                                f"'stplc[hmi]'): {exc}") from None
+        except OSError as exc:
+            raise _HmiLinkError(f"the HMI link could not listen: {exc}") from None
+        for server in servers:
+            print(f"stplc: {type(server).__name__} on {server.host}:{server.port}",
+                  file=sys.stderr)
+        try:
+            yield exchange
+        finally:
+            for server in servers:
+                server.stop()
+
+    return serving()
+
+
+def _opcua_security(project):
+    """The OPC UA server's Security from the project's [hmi.opcua] (passwords from the
+    environment variables it names)."""
+    import os
+
+    from .hmi_link.opcua import Security
+
+    settings = project.hmi_opcua if project is not None else {}
+    if not settings:
+        return Security()
+    users = {}
+    for user, variable in settings["users"].items():
+        if variable not in os.environ:
+            raise _HmiLinkError(f"{project.path}: [hmi.opcua] users: the password of "
+                                f"'{user}' is read from ${variable}, which is not set")
+        users[user] = os.environ[variable]
+    return Security(settings["security"], settings["certificate"], settings["private_key"],
+                    users)
+
+
+def _link_line(stats) -> str:
+    """The HMI link's cost, printed under the task table."""
+    mean = stats.busy_ns / stats.publishes / 1000 if stats.publishes else 0.0
+    return (f"HMI link: {stats.publishes} exchanges with the scans, {mean:.1f} µs each "
+            f"(host), {stats.writes_applied} writes applied, {stats.writes_refused} refused")
+
+
+def _watcher(machine, project, args, duration_ns: int, link=None):
+    """What watches the run: the monitor (--monitor; it shows the HMI link's forces), a
+    progress bar (a virtual-time run on a terminal), or nothing; a context manager
+    yielding it (or None)."""
     from contextlib import nullcontext
 
     from .monitor import Monitor, Progress, hmi_entries
@@ -335,7 +443,8 @@ def _watcher(machine, project, args, duration_ns: int):
         hmi = hmi_entries(machine, project.hmi_variables, project.hmi_units) \
             if project is not None and project.hmi_variables else []
         title = project.name if project is not None else "stplc"
-        return Monitor(machine, title, duration_ns, hmi, realtime=args.realtime)
+        return Monitor(machine, title, duration_ns, hmi, realtime=args.realtime,
+                       forced=link.forced_text if link is not None else list)
     if not args.realtime and sys.stderr.isatty():
         return Progress(duration_ns)
     return nullcontext()

@@ -99,6 +99,7 @@ class Snapshot:
     step: Optional[str] = None        # the scenario's last action, or the verdict at the end
     problems: tuple[str, ...] = ()    # faults, failed expectations (shown in red)
     keys: bool = True                 # whether the key help applies (a terminal)
+    forced: tuple[str, ...] = ()      # forces in effect (`name = value`), from the HMI link
 
 
 def task_views(scheduler: Any, now_ns: float) -> tuple[TaskView, ...]:
@@ -223,6 +224,9 @@ def render(snapshot: Snapshot) -> Any:
         parts.append(hmi)
     if snapshot.step:
         parts.append(Text(snapshot.step, overflow="ellipsis", no_wrap=True))
+    if snapshot.forced:
+        parts.append(Text("forced: " + ", ".join(snapshot.forced), style="bold yellow",
+                          overflow="ellipsis", no_wrap=True))
     for problem in snapshot.problems:
         parts.append(Text(problem, style="bold red"))
     if snapshot.keys:
@@ -403,7 +407,7 @@ class Monitor:
     def __init__(self, machine: Any, title: str, duration_ns: Optional[int],
                  hmi: list[tuple[str, str, Callable[[], Any], dict[int, str]]] = (),
                  out: TextIO = sys.stdout, keys_from: TextIO = sys.stdin,
-                 realtime: bool = False):
+                 realtime: bool = False, forced: Callable[[], list[str]] = list):
         self.machine = machine
         self.scheduler = machine.program.task_model()
         self.title = title
@@ -413,6 +417,7 @@ class Monitor:
         self.terminal = hasattr(out, "isatty") and out.isatty()
         self.keys = _Keys(keys_from) if self.terminal else None
         self.realtime = realtime
+        self.forced = forced
         self.paused = False
         self.step: Optional[str] = None
         self.problems: list[str] = []
@@ -492,7 +497,7 @@ class Monitor:
             self._clock_text(), self.realtime_factor, self.paused,
             task_views(self.scheduler, self.scheduler.now()),
             tuple(shown),
-            self.step, tuple(self.problems), keys=self.terminal)
+            self.step, tuple(self.problems), keys=self.terminal, forced=tuple(self.forced()))
 
     def draw(self, force: bool = False) -> None:
         """Redraw if a refresh is due (or `force`)."""

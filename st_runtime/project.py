@@ -59,6 +59,8 @@ class Project:
     speed_reference: dict[str, Any] = field(default_factory=dict)
     hmi_variables: list[str] = field(default_factory=list)
     hmi_units: dict[str, str] = field(default_factory=dict)      # variable -> unit
+    hmi_writable: list[str] = field(default_factory=list)        # what the HMI may write
+    hmi_opcua: dict[str, Any] = field(default_factory=dict)      # [hmi.opcua], checked
     scenario: Optional[str] = None
 
     def coupling(self, program: Any) -> Any:
@@ -111,7 +113,8 @@ def load_project(path: Path) -> Project:
           {"signal", "run", "estop", "estop_when", "target", "run_limits", "stop_limits",
            "estop_limits"})
     hmi = _table(path, data, "hmi")
-    _only(path, hmi, "hmi", {"variables", "units"})
+    _only(path, hmi, "hmi", {"variables", "units", "writable", "opcua"})
+    result.hmi_opcua = _opcua_settings(path, hmi.get("opcua", {}))
     units = hmi.get("units", {})
     if not isinstance(units, dict) or not all(isinstance(u, str) for u in units.values()):
         raise ProjectError(f"{path}: error: [hmi] units must be a table of variable = \"unit\"")
@@ -124,6 +127,14 @@ def load_project(path: Path) -> Project:
         raise ProjectError(f"{path}: error: [hmi] units: '{unknown[0]}' is not one of the "
                            "[hmi] variables")
     result.hmi_units = dict(units)
+    writable = hmi.get("writable", [])
+    if not isinstance(writable, list) or not all(isinstance(w, str) for w in writable):
+        raise ProjectError(f"{path}: error: [hmi] writable must be a list of variable names")
+    unknown = sorted(set(writable) - set(variables))
+    if unknown:
+        raise ProjectError(f"{path}: error: [hmi] writable: '{unknown[0]}' is not one of the "
+                           "[hmi] variables")
+    result.hmi_writable = list(writable)
     scenario = project.get("scenario")
     if scenario is not None:
         if not isinstance(scenario, str) or not (path.parent / scenario).is_file():
@@ -339,6 +350,32 @@ def _speed_reference(project: Project, plant: Any, params: Any, program: Any) ->
                            "the run command bit (e.g. \"%IX0.1\")")
     return SpeedReference(SCurve(*limits), signal, table["run"], target,
                           table.get("estop"), bool(table.get("estop_when", True)))
+
+
+def _opcua_settings(path: Path, table: Any) -> dict[str, Any]:
+    """`[hmi.opcua]`: security = "None" | "Basic256Sha256", certificate and private_key
+    (paths relative to the project; made self-signed if missing), users = { name =
+    "ENVIRONMENT_VARIABLE" } (each user's password is read from that variable, so it is
+    never written in the project). Paths are resolved; passwords are not read here."""
+    if not isinstance(table, dict):
+        raise ProjectError(f"{path}: error: [hmi.opcua] must be a table")
+    _only(path, table, "hmi.opcua", {"security", "certificate", "private_key", "users"})
+    out: dict[str, Any] = {"security": table.get("security", "None")}
+    if out["security"] not in ("None", "Basic256Sha256"):
+        raise ProjectError(f"{path}: error: [hmi.opcua] security must be \"None\" or "
+                           "\"Basic256Sha256\"")
+    for key, default in (("certificate", "opcua_server_cert.der"),
+                         ("private_key", "opcua_server_key.pem")):
+        value = table.get(key, default)
+        if not isinstance(value, str):
+            raise ProjectError(f"{path}: error: [hmi.opcua] {key} must be a file path")
+        out[key] = path.parent / value
+    users = table.get("users", {})
+    if not isinstance(users, dict) or not all(isinstance(v, str) for v in users.values()):
+        raise ProjectError(f"{path}: error: [hmi.opcua] users must be a table of user = "
+                           "\"ENVIRONMENT_VARIABLE\" (the variable holds the password)")
+    out["users"] = dict(users)
+    return out
 
 
 def _channel_arguments(entry: dict) -> dict:

@@ -67,6 +67,13 @@ def test_the_view_of_a_snapshot_matches_the_golden_text_at_80_columns():
     assert max(len(line) for line in lines) <= 80 and len(lines) <= 24   # an 80×24 terminal
 
 
+def test_forces_from_the_hmi_link_are_shown():
+    from dataclasses import replace
+
+    text = render_text(replace(SNAPSHOT, forced=("GLOBALS.hmiEPVoltage = 7.5",)), width=80)
+    assert "forced: GLOBALS.hmiEPVoltage = 7.5" in text
+
+
 def test_a_paused_snapshot_says_so_and_shows_no_key_help_off_a_terminal():
     from dataclasses import replace
 

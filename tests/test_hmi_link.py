@@ -1,0 +1,451 @@
+"""The HMI link (st_runtime/hmi_link): the exchange's consistency and checks, then real
+clients against real servers on loopback: an asyncua client browses, reads, writes a
+setpoint and sees the plant respond; a pymodbus client reads the A/D's raw values and
+writes a register the program reads; refused writes; clients that drop mid-session."""
+
+from __future__ import annotations
+
+import asyncio
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from st_runtime.hmi_link.exchange import Exchange, Variable, WriteRefused, convert, hmi_variables
+from st_runtime.semantics import types as T
+
+from conftest import ROOT
+
+pytestmark = pytest.mark.hmi
+asyncua = pytest.importorskip("asyncua")
+pymodbus = pytest.importorskip("pymodbus")
+
+WINDER = ROOT / "programs" / "winder"
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def winder(speed: float):
+    from st_runtime.machine import Machine
+    from st_runtime.project import load_project
+    from st_runtime.runtime.program import load
+
+    project = load_project(WINDER / "stplc.toml")
+    program = load(project.sources, timing="virtual", profile=project.cpu)
+    program.task_model(speed=speed)
+    return project, program, Machine(program, project.coupling(program))
+
+
+# ------------------------------------------------------------------ the exchange
+
+@pytest.mark.parametrize("type_name, value, status", [
+    ("INT", 40000, "BadOutOfRange"), ("INT", 1.5, "BadTypeMismatch"),
+    ("BOOL", 1, "BadTypeMismatch"), ("REAL", "x", "BadTypeMismatch"),
+    ("REAL", float("inf"), "BadOutOfRange"), ("REAL", 1e39, "BadOutOfRange"),
+    ("USINT", -1, "BadOutOfRange")])
+def test_a_value_that_does_not_fit_is_refused_with_its_status(type_name, value, status):
+    with pytest.raises(WriteRefused) as refused:
+        convert(T.ELEMENTARY[type_name], value, "x")
+    assert refused.value.status == status
+
+
+def test_a_real_is_rounded_and_an_int_accepted_within_range():
+    assert convert(T.ELEMENTARY["REAL"], 0.1, "x") == 0.10000000149011612
+    assert convert(T.ELEMENTARY["INT"], -32768, "x") == -32768
+
+
+def test_writes_land_at_the_next_scan_start_and_reads_see_whole_scans():
+    project, program, machine = winder(speed=None)
+    exchange = Exchange(hmi_variables(program, project.hmi_variables, project.hmi_units,
+                                      project.hmi_writable))
+    exchange.attach(program)
+    with pytest.raises(WriteRefused, match="read-only"):
+        exchange.write("GLOBALS.hmiTension", 1.0)
+    exchange.write("GLOBALS.hmiTensionSetpoint", 2500.0)
+    assert program.instance("GLOBALS").read("hmiTensionSetpoint") == 800.0   # not yet
+    machine.run(20_000_000)                     # the main task scans: applied and clamped
+    assert program.instance("GLOBALS").read("hmiTensionSetpoint") == 1800.0
+    assert exchange.read("GLOBALS.hmiTensionSetpoint") == 1800.0
+    assert exchange.stats.writes_applied == 1 and exchange.stats.writes_refused == 1
+
+
+# ------------------------------------------------------------------ OPC UA
+
+@pytest.fixture
+def opcua_winder():
+    from st_runtime.hmi_link.opcua import OpcUaServer
+
+    project, program, machine = winder(speed=20.0)
+    exchange = Exchange(hmi_variables(program, project.hmi_variables, project.hmi_units,
+                                      project.hmi_writable))
+    exchange.attach(program)
+    field = program.image.field
+    field.set_input("%IX8.0", True)
+    field.set_input("%IX8.2", True)
+    server = OpcUaServer(exchange, port=free_port(), name="winder")
+    server.start()
+    stop = threading.Event()
+
+    def run() -> None:
+        while not stop.is_set() and program.task_model().position_ns < 600_000_000_000:
+            machine.advance(100_000_000)
+
+    runner = threading.Thread(target=run, daemon=True)
+    runner.start()
+    yield server, program
+    stop.set()
+    runner.join(timeout=10)
+    server.stop()
+
+
+def test_an_opcua_client_browses_reads_writes_and_the_plant_responds(opcua_winder):
+    from asyncua import Client, ua
+
+    server, program = opcua_winder
+
+    async def session() -> None:
+        async with Client(server.endpoint) as client:
+            names = [(await n.read_browse_name()).Name for n in await client.nodes.objects.get_children()]
+            assert "winder" in names
+            tension = client.get_node("ns=2;s=GLOBALS.hmiTension")
+            assert (await tension.read_browse_name()).Name == "hmiTension"
+            unit = await (await tension.get_child(["2:EngineeringUnits"])).read_value()
+            assert unit.DisplayName.Text == "N"
+            assert await tension.read_data_type_as_variant_type() == ua.VariantType.Float
+            # start the machine from the HMI, wait for top speed, change the setpoint
+            pressed = program.task_model().position_ns
+            await client.get_node("ns=2;s=GLOBALS.hmiRun").write_value(
+                ua.DataValue(ua.Variant(True, ua.VariantType.Boolean)))
+            # top speed about 52 s after the start, the round-out's swing over by 100 s
+            while program.task_model().position_ns < pressed + 110_000_000_000:
+                await asyncio.sleep(0.1)
+            before = await tension.read_value()
+            setpoint = client.get_node("ns=2;s=GLOBALS.hmiTensionSetpoint")
+            await setpoint.write_value(ua.DataValue(ua.Variant(1200.0, ua.VariantType.Float)))
+            started = program.task_model().position_ns
+            while program.task_model().position_ns < started + 30_000_000_000:
+                await asyncio.sleep(0.1)
+            after = await tension.read_value()
+            assert abs(before - 800.0) < 20.0 and abs(after - 1200.0) < 30.0, (before, after)
+            assert await setpoint.read_value() == 1200.0
+
+    asyncio.run(session())
+
+
+@pytest.mark.parametrize("node, variant, status", [
+    ("GLOBALS.hmiTension", ("Float", 1.0), "BadNotWritable"),          # a display
+    ("GLOBALS.hmiTensionSetpoint", ("Int16", 5), "BadTypeMismatch"),   # REAL takes Float
+    ("GLOBALS.hmiModeRequest", ("Int32", 7), "BadOutOfRange"),         # not an enum value
+])
+def test_a_wrong_opcua_write_is_refused_with_a_status_and_changes_nothing(
+        opcua_winder, node, variant, status):
+    from asyncua import Client, ua
+
+    server, program = opcua_winder
+
+    async def session() -> None:
+        async with Client(server.endpoint) as client:
+            target = client.get_node(f"ns=2;s={node}")
+            before = await target.read_value()
+            with pytest.raises(ua.UaStatusCodeError) as refused:
+                await target.write_value(ua.DataValue(ua.Variant(
+                    variant[1], getattr(ua.VariantType, variant[0]))))
+            assert refused.value.code == getattr(ua.StatusCodes, status)
+            await asyncio.sleep(0.3)
+            if node != "GLOBALS.hmiTension":
+                assert await target.read_value() == before
+
+    asyncio.run(session())
+
+
+def test_an_opcua_client_that_drops_does_not_stall_the_scans(opcua_winder):
+    server, program = opcua_winder
+    host, port = server.host, server.port
+    raw = socket.create_connection((host, port))          # a client that vanishes:
+    raw.sendall(b"HEL")                                   # half a hello, then gone
+    raw.close()
+    from asyncua import Client
+
+    async def session() -> float:
+        client = Client(server.endpoint)
+        await client.connect()
+        value = await client.get_node("ns=2;s=GLOBALS.hmiSpeed").read_value()
+        client.uaclient.protocol.transport.abort()        # drops without closing
+        return value
+
+    asyncio.run(session())
+    before = program.task_model().tasks[0].stats.cycles
+    time.sleep(1.0)
+    assert program.task_model().tasks[0].stats.cycles > before + 100   # still scanning
+
+    async def again() -> None:
+        from asyncua import Client
+        async with Client(server.endpoint) as client:
+            await client.get_node("ns=2;s=GLOBALS.hmiTension").read_value()
+
+    asyncio.run(again())
+
+
+# ------------------------------------------------------------------ Modbus/TCP
+
+ECHO = """
+PROGRAM Echo
+VAR
+    fromHmi AT %MW0 : INT;      (* holding register 1024 *)
+    toHmi   AT %QW2 : INT;      (* holding register 1 *)
+    lamp    AT %QX0.3 : BOOL;   (* coil 3 *)
+    button  AT %IX0.1 : BOOL;   (* discrete input 1 *)
+END_VAR
+    toHmi := fromHmi * 2;
+    lamp := button;
+END_PROGRAM
+CONFIGURATION C
+    TASK Main (INTERVAL := T#10ms, PRIORITY := 1);
+    PROGRAM E WITH Main : Echo;
+END_CONFIGURATION
+"""
+
+
+def test_modbus_input_registers_are_the_a_d_raw_values():
+    from pymodbus.client import AsyncModbusTcpClient
+
+    from st_runtime.hmi_link.modbus import ModbusServer
+
+    project, program, machine = winder(speed=None)
+    exchange = Exchange([])
+    exchange.attach(program)
+    field = program.image.field
+    field.set_input("%IX8.0", True)
+    field.set_input("%IX8.2", True)
+    machine.run(3_000_000_000)       # E-stop released, brake holding: some tension
+    server = ModbusServer(exchange, port=free_port())
+    server.start()
+    try:
+        async def session() -> tuple[list, list]:
+            client = AsyncModbusTcpClient("127.0.0.1", port=server.port)
+            await client.connect()
+            registers = (await client.read_input_registers(0, count=4)).registers
+            bits = (await client.read_discrete_inputs(64, count=8)).bits[:8]
+            client.close()
+            return registers, bits
+        registers, bits = asyncio.run(session())
+    finally:
+        server.stop()
+    raw = [field.read_address(f"%IW{2 * n}", "INT") for n in range(4)]
+    assert registers == raw and raw[0] > 0             # %IW0 the load cell, %IW2 speed ...
+    assert bits[0] is True and bits[2] is True         # %IX8.0 and %IX8.2
+
+
+def test_a_modbus_holding_register_write_reaches_the_program(tmp_path):
+    from pymodbus.client import AsyncModbusTcpClient
+
+    from st_runtime.hmi_link.modbus import ModbusServer
+    from st_runtime.machine import Machine
+    from st_runtime.runtime.program import load
+
+    source = tmp_path / "echo.st"
+    source.write_text(ECHO)
+    program = load([str(source)], timing="virtual")
+    program.task_model(speed=1.0)
+    machine = Machine(program)
+    program.image.field.set_input("%IX0.1", True)
+    exchange = Exchange([])
+    exchange.attach(program)
+    server = ModbusServer(exchange, port=free_port())
+    server.start()
+    runner = threading.Thread(target=machine.run, args=(3_000_000_000,), daemon=True)
+    runner.start()
+    try:
+        async def session() -> tuple:
+            client = AsyncModbusTcpClient("127.0.0.1", port=server.port)
+            await client.connect()
+            await client.write_register(1024, 21)           # %MW0, read by the program
+            await asyncio.sleep(0.3)
+            doubled = (await client.read_holding_registers(1, count=1)).registers
+            coils = (await client.read_coils(0, count=8)).bits[:8]
+            outside = await client.read_holding_registers(4000, count=1)
+            refused = await client.write_register(1023 + 5000, 1)
+            client.close()
+            return doubled, coils, outside, refused
+        doubled, coils, outside, refused = asyncio.run(session())
+    finally:
+        runner.join(timeout=10)
+        server.stop()
+    assert doubled == [42]                                  # toHmi := fromHmi * 2
+    assert coils[3] is True                                 # lamp := button
+    assert outside.isError() and refused.isError()          # illegal data address
+
+
+def test_a_modbus_client_that_drops_does_not_stall_the_scans():
+    from st_runtime.hmi_link.modbus import ModbusServer
+
+    project, program, machine = winder(speed=20.0)
+    exchange = Exchange([])
+    exchange.attach(program)
+    server = ModbusServer(exchange, port=free_port())
+    server.start()
+    runner = threading.Thread(target=machine.run, args=(60_000_000_000,), daemon=True)
+    runner.start()
+    try:
+        raw = socket.create_connection(("127.0.0.1", server.port))
+        raw.sendall(b"\x00\x01\x00\x00\x00\x06")        # half a request, then gone
+        raw.close()
+        before = program.task_model().tasks[0].stats.cycles
+        time.sleep(1.0)
+        assert program.task_model().tasks[0].stats.cycles > before + 100
+    finally:
+        runner.join(timeout=10)
+        server.stop()
+
+
+# ------------------------------------------------------------------ command line
+
+def test_the_cli_serves_on_loopback_and_reports_the_link_cost():
+    port = free_port()
+    done = subprocess.run([sys.executable, "-m", "st_runtime", "run", "programs/winder",
+                           "--duration", "1s", "--speed", "5", "--opcua", str(port),
+                           "--modbus", str(free_port())], cwd=ROOT, capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert f"OpcUaServer on 127.0.0.1:{port}" in done.stderr
+    assert "HMI link:" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_a_bad_endpoint_is_a_usage_error():
+    done = subprocess.run([sys.executable, "-m", "st_runtime", "run", "programs/winder",
+                           "--opcua", "localhost:http"], cwd=ROOT, capture_output=True,
+                          text=True)
+    assert done.returncode == 2 and "[HOST:]PORT" in done.stderr
+
+
+# ------------------------------------------------------------------ OPC UA security
+
+def _served(security):
+    from st_runtime.hmi_link.opcua import OpcUaServer
+
+    project, program, machine = winder(speed=None)
+    exchange = Exchange(hmi_variables(program, project.hmi_variables, project.hmi_units,
+                                      project.hmi_writable))
+    exchange.attach(program)
+    machine.run(100_000_000)
+    server = OpcUaServer(exchange, port=free_port(), name="winder", security=security)
+    server.start()
+    return server
+
+
+def test_with_users_configured_anonymous_clients_are_refused():
+    from asyncua import Client
+
+    from st_runtime.hmi_link.opcua import Security
+
+    server = _served(Security(users={"operator": "s3cret"}))
+    try:
+        async def anonymous() -> None:
+            async with Client(server.endpoint) as client:
+                await client.get_node("ns=2;s=GLOBALS.hmiTension").read_value()
+
+        async def wrong_password() -> None:
+            client = Client(server.endpoint)
+            client.set_user("operator")
+            client.set_password("guess")
+            async with client:
+                pass
+
+        async def operator() -> float:
+            client = Client(server.endpoint)
+            client.set_user("operator")
+            client.set_password("s3cret")
+            async with client:
+                return await client.get_node("ns=2;s=GLOBALS.hmiSpeed").read_value()
+
+        for attempt in (anonymous, wrong_password):
+            with pytest.raises(Exception):
+                asyncio.run(attempt())
+        assert asyncio.run(operator()) == 0.0
+    finally:
+        server.stop()
+
+
+def test_basic256sha256_signs_and_encrypts(tmp_path):
+    from asyncua import Client
+    from asyncua.crypto.cert_gen import setup_self_signed_certificate
+    from cryptography.x509.oid import ExtendedKeyUsageOID
+
+    from st_runtime.hmi_link.opcua import Security
+
+    server = _served(Security("Basic256Sha256", tmp_path / "server.der", tmp_path / "server.pem"))
+    try:
+        assert (tmp_path / "server.der").exists()          # made self-signed on first start
+
+        async def session() -> float:
+            await setup_self_signed_certificate(
+                tmp_path / "client.pem", tmp_path / "client.der", "urn:test:client",
+                "127.0.0.1", [ExtendedKeyUsageOID.CLIENT_AUTH], {"commonName": "test"})
+            client = Client(server.endpoint)
+            await client.set_security_string(
+                f"Basic256Sha256,SignAndEncrypt,{tmp_path / 'client.der'},{tmp_path / 'client.pem'}")
+            async with client:
+                return await client.get_node("ns=2;s=GLOBALS.hmiTensionSetpoint").read_value()
+
+        async def plain() -> None:
+            async with Client(server.endpoint) as client:
+                await client.get_node("ns=2;s=GLOBALS.hmiTension").read_value()
+
+        assert asyncio.run(session()) == 800.0
+        with pytest.raises(Exception):
+            asyncio.run(plain())                          # no unencrypted endpoint
+    finally:
+        server.stop()
+
+
+def test_opcua_settings_of_the_project_are_checked(tmp_path):
+    from st_runtime.project import ProjectError, load_project
+
+    from conftest import copy_winder_without_scenarios
+
+    target = copy_winder_without_scenarios(tmp_path / "w")
+    text = (target / "stplc.toml").read_text()
+    (target / "stplc.toml").write_text(text + '\n[hmi.opcua]\nsecurity = "Basic128"\n')
+    with pytest.raises(ProjectError, match=r"\[hmi.opcua\] security must be"):
+        load_project(target / "stplc.toml")
+    (target / "stplc.toml").write_text(text + '\n[hmi.opcua]\nusers = { operator = "NO_SUCH_VAR_X" }\n')
+    done = subprocess.run([sys.executable, "-m", "st_runtime", "run", str(target),
+                           "--duration", "100ms", "--opcua", str(free_port())], cwd=ROOT,
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2 and "NO_SUCH_VAR_X" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_force_and_unforce_through_opcua_methods(opcua_winder):
+    from asyncua import Client, ua
+
+    server, program = opcua_winder
+
+    async def session() -> None:
+        async with Client(server.endpoint) as client:
+            plc = await client.nodes.objects.get_child(["2:winder"])
+            mode = client.get_node("ns=2;s=GLOBALS.hmiRegulatorMode")      # a display
+            await plc.call_method("2:Force", ua.Variant("GLOBALS.hmiEPVoltage", ua.VariantType.String),
+                                  ua.Variant(7.5, ua.VariantType.Float))
+            await asyncio.sleep(0.5)
+            assert await client.get_node("ns=2;s=GLOBALS.hmiEPVoltage").read_value() == 7.5
+            assert server.exchange.forced_text() == ["GLOBALS.hmiEPVoltage = 7.5"]
+            with pytest.raises(ua.UaStatusCodeError):                    # wrong type
+                await plc.call_method("2:Force", ua.Variant("GLOBALS.hmiEPVoltage", ua.VariantType.String),
+                                      ua.Variant(7, ua.VariantType.Int16))
+            await plc.call_method("2:Unforce", ua.Variant("GLOBALS.hmiEPVoltage", ua.VariantType.String))
+            await asyncio.sleep(0.5)
+            assert server.exchange.forced_text() == []
+            assert await client.get_node("ns=2;s=GLOBALS.hmiEPVoltage").read_value() != 7.5
+            with pytest.raises(ua.UaStatusCodeError):                    # not forced
+                await plc.call_method("2:Unforce", ua.Variant("GLOBALS.hmiEPVoltage", ua.VariantType.String))
+            await mode.read_value()
+
+    asyncio.run(session())
