@@ -400,6 +400,7 @@ def _hmi_link(program, project, args):
         finally:
             for server in servers:
                 server.stop()
+            exchange.stats.server_cpu_ns = sum(server.cpu_ns for server in servers)
 
     return serving()
 
@@ -428,7 +429,8 @@ def _link_line(stats) -> str:
     """The HMI link's cost, printed under the task table."""
     mean = stats.busy_ns / stats.publishes / 1000 if stats.publishes else 0.0
     return (f"HMI link: {stats.publishes} exchanges with the scans, {mean:.1f} µs each "
-            f"(host), {stats.writes_applied} writes applied, {stats.writes_refused} refused")
+            f"(host), {stats.writes_applied} writes applied, {stats.writes_refused} refused; "
+            f"the servers' threads used {stats.server_cpu_ns / 1e6:.0f} ms of CPU")
 
 
 def _watcher(machine, project, args, duration_ns: int, link=None):

@@ -121,6 +121,10 @@ def test_an_opcua_client_browses_reads_writes_and_the_plant_responds(opcua_winde
             assert unit.DisplayName.Text == "N"
             assert await tension.read_data_type_as_variant_type() == ua.VariantType.Float
             # start the machine from the HMI, wait for top speed, change the setpoint
+            # the operator waits for the ready lamp (the brake back at its hold after the
+            # power-up E-stop; a press before it is refused), then presses run
+            while not await client.get_node("ns=2;s=GLOBALS.hmiReadyToStart").read_value():
+                await asyncio.sleep(0.05)
             pressed = program.task_model().position_ns
             await client.get_node("ns=2;s=GLOBALS.hmiRun").write_value(
                 ua.DataValue(ua.Variant(True, ua.VariantType.Boolean)))
@@ -284,7 +288,9 @@ def test_a_modbus_holding_register_write_reaches_the_program(tmp_path):
     assert outside.isError() and refused.isError()          # illegal data address
 
 
-def test_a_modbus_client_that_drops_does_not_stall_the_scans():
+@pytest.fixture
+def modbus_winder():
+    """The winder running at 20x real time for 60 s with a Modbus server."""
     from st_runtime.hmi_link.modbus import ModbusServer
 
     project, program, machine = winder(speed=20.0)
@@ -294,16 +300,19 @@ def test_a_modbus_client_that_drops_does_not_stall_the_scans():
     server.start()
     runner = threading.Thread(target=machine.run, args=(60_000_000_000,), daemon=True)
     runner.start()
-    try:
-        raw = socket.create_connection(("127.0.0.1", server.port))
-        raw.sendall(b"\x00\x01\x00\x00\x00\x06")        # half a request, then gone
-        raw.close()
-        before = program.task_model().tasks[0].stats.cycles
-        time.sleep(1.0)
-        assert program.task_model().tasks[0].stats.cycles > before + 100
-    finally:
-        runner.join(timeout=10)
-        server.stop()
+    yield server, program
+    runner.join(timeout=10)
+    server.stop()
+
+
+def test_a_modbus_client_that_drops_does_not_stall_the_scans(modbus_winder):
+    server, program = modbus_winder
+    raw = socket.create_connection(("127.0.0.1", server.port))
+    raw.sendall(b"\x00\x01\x00\x00\x00\x06")            # half a request, then gone
+    raw.close()
+    before = program.task_model().tasks[0].stats.cycles
+    time.sleep(1.0)
+    assert program.task_model().tasks[0].stats.cycles > before + 100
 
 
 # ------------------------------------------------------------------ command line
@@ -449,3 +458,25 @@ def test_force_and_unforce_through_opcua_methods(opcua_winder):
             await mode.read_value()
 
     asyncio.run(session())
+
+
+def test_a_flooding_modbus_client_does_not_stall_the_scans(modbus_winder):
+    from pymodbus.client import AsyncModbusTcpClient
+
+    server, program = modbus_winder
+
+    async def flood() -> int:
+        client = AsyncModbusTcpClient("127.0.0.1", port=server.port)
+        await client.connect()
+        answered = 0
+        ends = time.monotonic() + 1.0
+        while time.monotonic() < ends:
+            await client.read_input_registers(0, count=100)
+            answered += 1
+        client.close()
+        return answered
+
+    before = program.task_model().tasks[0].stats.cycles
+    answered = asyncio.run(flood())
+    scanned = program.task_model().tasks[0].stats.cycles - before
+    assert answered > 50 and scanned > 500       # 20x real time: ~2000 interrupts a second

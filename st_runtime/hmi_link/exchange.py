@@ -100,12 +100,14 @@ class _ImageWrite:
 
 @dataclass
 class LinkStats:
-    """What the link costs the scans: time spent applying writes and publishing."""
+    """What the link costs: the scans' time applying writes and publishing (host), and
+    the servers' own threads."""
 
     publishes: int = 0
     busy_ns: int = 0
     writes_applied: int = 0
     writes_refused: int = 0
+    server_cpu_ns: int = 0     # the servers' threads, filled in when they stop
 
 
 class Exchange:

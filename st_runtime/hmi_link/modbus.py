@@ -20,12 +20,11 @@ OpenPLC. Registers are 16-bit words, little-endian in the image (INT, WORD).
 
 from __future__ import annotations
 
-import asyncio
 import logging
-import threading
-from typing import Any, Optional
+from typing import Any
 
 from .exchange import Exchange, WriteRefused
+from .threaded import ThreadedServer
 
 MEMORY_BASE = 1024
 """The first holding register of the %MW words."""
@@ -34,9 +33,8 @@ MEMORY_BASE = 1024
 def _context_class() -> Any:
     """A server context over the exchange (a class built on first use: pymodbus is an
     optional dependency)."""
-    from pymodbus.datastore import ModbusServerContext
-    from pymodbus.pdu import ExceptionResponse  # noqa: F401  (pymodbus must be complete)
     from pymodbus.constants import ExcCodes
+    from pymodbus.datastore import ModbusServerContext
 
     class ImageContext(ModbusServerContext):
         """The four tables read from and written to the image through the exchange."""
@@ -115,48 +113,20 @@ def write_table(exchange: Exchange, func_code: int, address: int, values: list) 
         exchange.write_image(area, 2 * n, None, int(value))
 
 
-class ModbusServer:
-    """The Modbus/TCP server over an exchange: `start()` runs it in a thread (returns
-    once it listens), `stop()` ends it."""
+class ModbusServer(ThreadedServer):
+    """The Modbus/TCP server over an exchange (see ThreadedServer for start and stop)."""
+
+    thread_name = "modbus"
 
     def __init__(self, exchange: Exchange, host: str = "127.0.0.1", port: int = 502):
-        self.exchange = exchange
-        self.host, self.port = host, port
-        self._thread: Optional[threading.Thread] = None
-        self._loop: Optional[asyncio.AbstractEventLoop] = None
-        self._server: Any = None
-        self._ready = threading.Event()
-        self.error: Optional[BaseException] = None
-
-    def start(self) -> None:
-        """Start serving (raises the start-up error, e.g. a port in use)."""
-        self._thread = threading.Thread(target=self._run, name="modbus", daemon=True)
-        self._thread.start()
-        self._ready.wait(timeout=30)
-        if self.error is not None:
-            raise self.error
-
-    def stop(self) -> None:
-        """Stop serving and wait for the thread."""
-        if self._loop is not None and self._server is not None:
-            asyncio.run_coroutine_threadsafe(self._server.shutdown(), self._loop)
-        if self._thread is not None:
-            self._thread.join(timeout=10)
-
-    def _run(self) -> None:
-        try:
-            asyncio.run(self._serve())
-        except BaseException as exc:
-            self.error = exc
-            self._ready.set()
+        super().__init__(exchange, host, port)
 
     async def _serve(self) -> None:
         from pymodbus.server import ModbusTcpServer
 
         logging.getLogger("pymodbus").setLevel(logging.ERROR)
-        self._loop = asyncio.get_running_loop()
-        self._server = ModbusTcpServer(_context_class()(self.exchange),
-                                       address=(self.host, self.port))
-        await self._server.listen()
-        self._ready.set()
-        await self._server.serving
+        server = ModbusTcpServer(_context_class()(self.exchange), address=(self.host, self.port))
+        await server.listen()
+        self._listening()
+        await self._stop.wait()
+        await server.shutdown()

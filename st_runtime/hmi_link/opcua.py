@@ -22,13 +22,13 @@ from __future__ import annotations
 import asyncio
 import hmac
 import logging
-import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional
 
 from ..semantics import types as T
 from .exchange import Exchange, Variable, WriteRefused
+from .threaded import ThreadedServer
 
 PUSH_S = 0.05
 """How often the server copies the exchange's values into its address space (s)."""
@@ -145,43 +145,17 @@ def _password_check(users: dict[str, str]) -> Any:
     return Passwords()
 
 
-class OpcUaServer:
-    """The OPC UA server over an exchange: `start()` runs it in a thread (returns once it
-    listens), `stop()` ends it."""
+class OpcUaServer(ThreadedServer):
+    """The OPC UA server over an exchange (see ThreadedServer for start and stop)."""
+
+    thread_name = "opcua"
 
     def __init__(self, exchange: Exchange, host: str = "127.0.0.1", port: int = 4840,
                  name: str = "stplc", security: Optional[Security] = None):
-        self.exchange = exchange
-        self.host, self.port, self.name = host, port, name
+        super().__init__(exchange, host, port)
+        self.name = name
         self.security = security or Security()
         self.endpoint = f"opc.tcp://{host}:{port}/stplc/"
-        self._thread: Optional[threading.Thread] = None
-        self._loop: Optional[asyncio.AbstractEventLoop] = None
-        self._stop: Optional[asyncio.Event] = None
-        self._ready = threading.Event()
-        self.error: Optional[BaseException] = None
-
-    def start(self) -> None:
-        """Start serving (raises the server's start-up error, e.g. a port in use)."""
-        self._thread = threading.Thread(target=self._run, name="opcua", daemon=True)
-        self._thread.start()
-        self._ready.wait(timeout=30)
-        if self.error is not None:
-            raise self.error
-
-    def stop(self) -> None:
-        """Stop serving and wait for the thread."""
-        if self._loop is not None and self._stop is not None:
-            self._loop.call_soon_threadsafe(self._stop.set)
-        if self._thread is not None:
-            self._thread.join(timeout=10)
-
-    def _run(self) -> None:
-        try:
-            asyncio.run(self._serve())
-        except BaseException as exc:     # reported to start(), or ends the thread quietly
-            self.error = exc
-            self._ready.set()
 
     async def _add_force_methods(self, root: Any, index: int, nodes: dict) -> None:
         """`Force(name, value)` and `Unforce(name)` on the project's object, as PLC
@@ -220,8 +194,6 @@ class OpcUaServer:
     async def _serve(self) -> None:
         from asyncua import Server, ua
 
-        self._loop = asyncio.get_running_loop()
-        self._stop = asyncio.Event()
         for name in ("asyncua", "asyncua.server", "asyncua.uaprotocol"):
             logging.getLogger(name).setLevel(logging.ERROR)   # its start-up chatter
         security = self.security
@@ -269,7 +241,7 @@ class OpcUaServer:
             server.iserver.attribute_service, {k: (v[0], v[2]) for k, v in nodes.items()},
             self.exchange)
         async with server:
-            self._ready.set()
+            self._listening()
             last: dict[Any, Any] = {}
             while not self._stop.is_set():
                 for nodeid, (variable, node, vtype) in nodes.items():

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import gc
 import math
+import threading
 import time
 from collections import deque
 from dataclasses import dataclass, field
@@ -300,8 +301,14 @@ class Scheduler:
             remaining = target - time.perf_counter_ns()
         if remaining > 1_000_000:
             time.sleep((remaining - 1_000_000) / 1e9)   # sleep, then spin the last stretch
-        while time.perf_counter_ns() < target:
-            pass
+        if threading.active_count() > 1:
+            # Other threads (the HMI servers) need the interpreter while this one waits:
+            # a plain spin would hold it for the whole switch interval (5 ms).
+            while time.perf_counter_ns() < target:
+                time.sleep(0)
+        else:
+            while time.perf_counter_ns() < target:
+                pass
 
     def _run_task(self, task: Task) -> None:
         cpu = self.cpu
