@@ -36,9 +36,9 @@ def main() -> int:
     jitters: list[int] = []
     original = tick.stats.record
 
-    def record(exec_ns: int, host_ns: int, jitter_ns: int) -> None:
+    def record(exec_ns: int, host_ns: int, jitter_ns: int, own_ns=None) -> None:
         jitters.append(jitter_ns)
-        original(exec_ns, host_ns, jitter_ns)
+        original(exec_ns, host_ns, jitter_ns, own_ns)
 
     tick.stats.record = record   # keep every sample, not only min/max
     program.run_tasks(int(args.seconds * 1e9), realtime=True)
