@@ -133,7 +133,8 @@ def _add_run_arguments(run: argparse.ArgumentParser) -> None:
                      help="serve the project's HMI variables over OPC UA (asyncua; "
                           "127.0.0.1 unless a host is given)")
     run.add_argument("--opcua-all", action="store_true",
-                     help="with --opcua, also every variable of every program instance")
+                     help="with --opcua, also every variable of every program instance "
+                          "and the located I/O points (folder IO, by address)")
     run.add_argument("--modbus", type=_endpoint, metavar="[HOST:]PORT",
                      help="serve the I/O image over Modbus/TCP (pymodbus), mapped as "
                           "OpenPLC does")
@@ -366,14 +367,16 @@ def _hmi_link(program, project, args):
 
     @contextmanager
     def serving():
-        from .hmi_link.exchange import Exchange, all_variables, hmi_variables
+        from .hmi_link.exchange import Exchange, all_variables, hmi_variables, io_variables
 
         names = list(project.hmi_variables) if project is not None else []
         if args.opcua_all:
             names += [n for n in all_variables(program) if n not in names]
-        exchange = Exchange(hmi_variables(program, names,
-                                          project.hmi_units if project else {},
-                                          project.hmi_writable if project else []))
+        variables = hmi_variables(program, names, project.hmi_units if project else {},
+                                  project.hmi_writable if project else [])
+        if args.opcua_all:
+            variables += io_variables(program)
+        exchange = Exchange(variables)
         exchange.attach(program)
         servers = []
         try:

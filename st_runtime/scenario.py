@@ -119,7 +119,7 @@ from typing import Any, Callable, Optional
 
 from .frontend.literals import LiteralError, duration_ns
 from .runtime.faults import PlcFault
-from .runtime.image import parse_address
+from .runtime.image import SIZE_TYPES, parse_address
 from .semantics import types as T
 
 
@@ -669,7 +669,7 @@ class _Binding:
             return lambda v: field_side.set_input(address, v, type_name)
         return lambda v: field_side.write_address(address, v, type_name)
 
-    _SIZE_TYPES = {"X": "BOOL", "B": "SINT", "W": "INT", "D": "DINT", "L": "LINT"}
+    _SIZE_TYPES = SIZE_TYPES
 
     def _address_value(self, address: str, size: str, value: Any, where: str,
                        key: str) -> tuple[Any, Optional[str]]:

@@ -480,3 +480,42 @@ def test_a_flooding_modbus_client_does_not_stall_the_scans(modbus_winder):
     answered = asyncio.run(flood())
     scanned = program.task_model().tasks[0].stats.cycles - before
     assert answered > 50 and scanned > 500       # 20x real time: ~2000 interrupts a second
+
+
+def test_all_variables_and_the_io_image_over_opcua_and_an_io_force(tmp_path):
+    from asyncua import Client, ua
+
+    from st_runtime.hmi_link.exchange import all_variables, io_variables
+    from st_runtime.hmi_link.opcua import OpcUaServer
+
+    project, program, machine = winder(speed=None)
+    names = all_variables(program)
+    assert "Regulator.aiTensionRaw" in names and "GLOBALS.hmiTension" in names
+    exchange = Exchange(hmi_variables(program, names, {}, []) + io_variables(program))
+    exchange.attach(program)
+    program.image.field.set_input("%IX8.2", True)
+    machine.run(1_000_000_000)
+    server = OpcUaServer(exchange, port=free_port(), name="winder")
+    server.start()
+    try:
+        async def session() -> tuple:
+            async with Client(server.endpoint) as client:
+                io = await client.nodes.objects.get_child(["2:winder", "2:IO"])
+                points = {(await n.read_browse_name()).Name for n in await io.get_children()}
+                load_cell = await client.get_node("ns=2;s=%IW0").read_value()
+                plc = await client.nodes.objects.get_child(["2:winder"])
+                await plc.call_method("2:Force", ua.Variant("%IX8.2", ua.VariantType.String),
+                                      ua.Variant(False, ua.VariantType.Boolean))
+                return points, load_cell
+        points, load_cell = asyncio.run(session())
+        assert {"%IW0", "%IW2", "%IX8.2", "%QW0", "%QX8.1"} <= points
+        assert load_cell == program.image.read_address("%IW0", "INT")
+        machine.run(200_000_000)                   # the forced E-stop: FALSE = E-stop
+        assert program.instance("GLOBALS").read("hmiEStopActive") is True
+        assert program.image.field.read_address("%IX8.2") == 1     # the field is as it was
+        assert exchange.forced_text() == ["%IX8.2 = False"]
+        exchange.unforce("%IX8.2")
+        machine.run(200_000_000)
+        assert program.instance("GLOBALS").read("hmiEStopActive") is False
+    finally:
+        server.stop()

@@ -120,6 +120,7 @@ class Exchange:
         self.image: dict[str, bytes] = {}
         self._pending: list[tuple[Variable, Any]] = []
         self.forced: dict[str, Any] = {}      # name -> value, held at every scan start
+        self._io_forced: dict[str, Any] = {}  # address -> value, forced in the image
         self._pending_image: list[_ImageWrite] = []
         self.stats = LinkStats()
         self._program: Any = None
@@ -208,24 +209,34 @@ class Exchange:
 
     def force(self, name: str, value: Any) -> None:
         """Hold variable `name` at `value` from the next scan on, whatever the program or
-        the HMI writes (a programming tool's force; read-only variables too)."""
+        the HMI writes (a programming tool's force; read-only variables too). A name
+        that is an address (`%IW0`, `%QX8.1`) forces that I/O point in the image: the
+        program sees a forced input, the field a forced output."""
         variable = self.variables.get(name)
         if variable is None:
             raise WriteRefused("BadNodeIdUnknown", f"no HMI variable {name}")
         checked = convert(variable.type, value, name)
         with self.lock:
-            self.forced[name] = checked
+            if name.startswith("%"):
+                self._program.image.force(name, checked, getattr(T.strip(variable.type), "name", None))
+            else:
+                self.forced[name] = checked
+            self._io_forced[name] = checked if name.startswith("%") else None
 
     def unforce(self, name: str) -> None:
-        """Release a force (the program drives the variable again)."""
+        """Release a force (the program, or the field, drives it again)."""
         with self.lock:
-            if self.forced.pop(name, None) is None:
+            if name.startswith("%") and name in self._io_forced:
+                self._program.image.unforce(name)
+            elif self.forced.pop(name, None) is None:
                 raise WriteRefused("BadInvalidArgument", f"{name} is not forced")
+            self._io_forced.pop(name, None)
 
     def forced_text(self) -> list[str]:
         """The forces in effect, `name = value`, for a monitor."""
         with self.lock:
-            return [f"{name} = {value}" for name, value in sorted(self.forced.items())]
+            io = {name: value for name, value in self._io_forced.items() if value is not None}
+            return [f"{name} = {value}" for name, value in sorted({**self.forced, **io}.items())]
 
     def image_bytes(self, area: str) -> bytes:
         """The published copy of image area 'I', 'Q' or 'M' (field side)."""
@@ -251,6 +262,29 @@ def hmi_variables(program: Any, names: list[str], units: dict[str, str],
                             view.reader(path), lambda value, view=view, path=path:
                             view.write(path, value)))
     return out
+
+
+def io_variables(program: Any) -> list[Variable]:
+    """The program's located I/O points as read-only variables named by their address
+    (`%IW0`): an input as the program sees it (latched, forces included), an output as
+    the field gets it."""
+    from ..runtime.image import parse_address
+
+    seen: dict[str, Variable] = {}
+    bindings = [b for name in program.instances for b in program.bindings_of(name)]
+    for binding in bindings + program.global_bindings():
+        text = binding.slot.text
+        if text in seen:
+            continue
+        side = program.image.field if binding.slot.area == "Q" else program.image
+        elementary = T.ELEMENTARY[binding.type_name]
+        if parse_address(text)[1] != binding.slot.size:
+            continue
+        seen[text] = Variable(text, elementary, "", False,
+                              lambda side=side, text=text, t=binding.type_name:
+                              side.read_address(text, t),
+                              lambda value: None)
+    return list(seen.values())
 
 
 def all_variables(program: Any) -> list[str]:

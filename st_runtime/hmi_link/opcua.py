@@ -1,7 +1,9 @@
 """The OPC UA server of the HMI link (asyncua), in its own thread and event loop.
 
 Address space: `Objects/<project>/<instance>/<variable>`, node ids `ns=2;s=<instance>.
-<variable>` (e.g. `ns=2;s=GLOBALS.hmiTension`), browse and display names the ST names.
+<variable>` (e.g. `ns=2;s=GLOBALS.hmiTension`), browse and display names the ST names;
+I/O points in `Objects/<project>/IO` by address (`ns=2;s=%IW0`). `Force(name, value)` and
+`Unforce(name)` methods on the project's object force variables and I/O points.
 IEC types map to OPC UA types: BOOL Boolean, SINT SByte, INT Int16, DINT Int32, LINT
 Int64, USINT/BYTE Byte, UINT/WORD UInt16, UDINT/DWORD UInt32, ULINT/LWORD UInt64, REAL
 Float, LREAL Double, STRING String, enums Int32, TIME/LTIME Int64 (ms). A variable with a
@@ -221,12 +223,14 @@ class OpcUaServer(ThreadedServer):
         folders: dict[str, Any] = {}
         nodes: dict[Any, tuple[Variable, Any, Any]] = {}
         for variable in self.exchange.variables.values():
-            instance, _, path = variable.name.partition(".")
+            instance, _, path = ("IO", "", variable.name) if variable.name.startswith("%") \
+                else variable.name.partition(".")
             if instance not in folders:
-                folders[instance] = await root.add_object(ua.NodeId(instance, index), instance)
+                folders[instance] = await root.add_object(ua.NodeId(instance, index),
+                                                          ua.QualifiedName(instance, index))
             vtype = getattr(ua.VariantType, variant_type(variable.type))
             node = await folders[instance].add_variable(
-                ua.NodeId(variable.name, index), path,
+                ua.NodeId(variable.name, index), ua.QualifiedName(path, index),
                 ua.Variant(_to_opcua(variable.type, variable.read()), vtype))
             if variable.writable:
                 await node.set_writable()

@@ -375,6 +375,10 @@ class FieldImage(ImageSide):
             raise ValueError(f"{method} takes a %{area} address, not '{address_text}'")
 
 
+SIZE_TYPES = {"X": "BOOL", "B": "SINT", "W": "INT", "D": "DINT", "L": "LINT"}
+"""The elementary type of a value at an address of each size (forces, scenario inputs)."""
+
+
 class ProcessImage(ImageSide):
     """The process image: the task side (this object) and the field side (`field`).
 
@@ -389,14 +393,39 @@ class ProcessImage(ImageSide):
                           "M": memory})
         self.field = FieldImage({"I": _Area("I", input_bytes), "Q": _Area("Q", output_bytes),
                                  "M": memory})
+        self.forces: dict[str, tuple[_Slot, Any]] = {}   # address text -> (slot, value)
 
     def latch_inputs(self) -> None:
-        """Copy the whole field input area into the task's input area (scan start)."""
+        """Copy the whole field input area into the task's input area (scan start); a
+        forced input or memory address then gets its forced value."""
         self._areas["I"].data[:] = self.field._areas["I"].data
+        for slot, value in self.forces.values():
+            if slot.area in "IM":
+                self._put(slot, value)
 
     def flush_outputs(self) -> None:
-        """Copy the whole task output area to the field output area (scan end)."""
+        """Copy the whole task output area to the field output area (scan end); a forced
+        output reaches the field with its forced value."""
         self.field._areas["Q"].data[:] = self._areas["Q"].data
+        for slot, value in self.forces.values():
+            if slot.area == "Q":
+                self.field._put(slot, value)
+
+    def force(self, address_text: str, value: Any, type_name: Optional[str] = None) -> None:
+        """A programming tool's force of an I/O or memory address: the program sees the
+        value for an input (or %M), the field for an output, whatever the plant or the
+        program write, until `unforce`. The value is of `type_name`, by default the
+        address size's type (SIZE_TYPES); ValueError if it does not fit."""
+        area, size, _ = parse_address(address_text)
+        slot = _text_slot(address_text, type_name or SIZE_TYPES[size])
+        self._areas[area]._check(slot)
+        slot.codec.encode(value, slot.text)              # fits, or ValueError now
+        self.forces[slot.text] = (slot, value)
+
+    def unforce(self, address_text: str) -> None:
+        """Release a force (KeyError if the address is not forced)."""
+        area, size, address = parse_address(address_text)
+        del self.forces[format_address(area, size, address)]
 
     def load_inputs(self, bindings: Iterable[Binding]) -> None:
         """Copy the image into the %I- and %M-located variables (after the latch)."""
