@@ -13,7 +13,6 @@ flat).
 from __future__ import annotations
 
 import argparse
-import os
 import subprocess
 import sys
 import tempfile

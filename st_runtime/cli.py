@@ -295,6 +295,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
             length = scenario.duration_ns if scenario is not None else duration
             with _hmi_link(program, project, args) as link, \
                     _watcher(machine, project, args, length, link) as watcher:
+                link_stats = link.stats if link is not None else None   # also after a fault
                 try:
                     if scenario is not None:
                         status, verdict = _run_default_scenario(scenario, machine, watcher)
@@ -309,7 +310,6 @@ def _cmd_run(args: argparse.Namespace) -> int:
                     raise
                 if isinstance(watcher, Monitor):
                     watcher.finish(verdict)
-                link_stats = link.stats if link is not None else None
         else:
             if args.duration is not None:
                 cycles = -(-args.duration // args.interval)
@@ -331,7 +331,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print(f"stplc: stopped by the operator at t = {now:g} s", file=sys.stderr)
         if scenario is not None:
             verdict = (f"scenario '{scenario.name}' ({scenario.path}): stopped at {now:g} s "
-                       "of its {:g} s, not checked".format(scenario.duration_ns / 1e9))
+                       f"of its {scenario.duration_ns / 1e9:g} s, not checked")
             status = 1
     except KeyboardInterrupt:
         print("stplc: interrupted", file=sys.stderr)

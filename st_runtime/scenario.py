@@ -440,7 +440,7 @@ def _expectation(index: int, entry: dict, duration: int, fail: Callable,
     if uses_equals:
         value = entry["equals"]
         if not isinstance(value, (bool, int, float, str)):
-            raise fail(where, f"equals must be a number, true/false or an enum value name")
+            raise fail(where, "equals must be a number, true/false or an enum value name")
         e.equals = value
         e.equals_text = value if isinstance(value, str) else None
     if kind in ("never", "eventually") and not uses_equals and e.low is None and e.high is None:

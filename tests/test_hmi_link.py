@@ -11,11 +11,10 @@ import subprocess
 import sys
 import threading
 import time
-from pathlib import Path
 
 import pytest
 
-from st_runtime.hmi_link.exchange import Exchange, Variable, WriteRefused, convert, hmi_variables
+from st_runtime.hmi_link.exchange import Exchange, WriteRefused, convert, hmi_variables
 from st_runtime.semantics import types as T
 
 from conftest import ROOT

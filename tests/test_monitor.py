@@ -13,7 +13,7 @@ import time
 
 import pytest
 
-from st_runtime.monitor import (PACES, HmiView, Monitor, MonitorQuit, Snapshot, TaskView,
+from st_runtime.monitor import (PACES, HmiView, Monitor, Snapshot, TaskView,
                                 format_value, hmi_entries, render_text, run_observed,
                                 sparkline)
 

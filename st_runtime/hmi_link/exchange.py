@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import threading
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Callable, Optional
 
 from ..semantics import types as T
@@ -268,8 +268,6 @@ def io_variables(program: Any) -> list[Variable]:
     """The program's located I/O points as read-only variables named by their address
     (`%IW0`): an input as the program sees it (latched, forces included), an output as
     the field gets it."""
-    from ..runtime.image import parse_address
-
     seen: dict[str, Variable] = {}
     bindings = [b for name in program.instances for b in program.bindings_of(name)]
     for binding in bindings + program.global_bindings():
@@ -278,8 +276,6 @@ def io_variables(program: Any) -> list[Variable]:
             continue
         side = program.image.field if binding.slot.area == "Q" else program.image
         elementary = T.ELEMENTARY[binding.type_name]
-        if parse_address(text)[1] != binding.slot.size:
-            continue
         seen[text] = Variable(text, elementary, "", False,
                               lambda side=side, text=text, t=binding.type_name:
                               side.read_address(text, t),

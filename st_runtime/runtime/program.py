@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import operator
 import signal
-import sys
 import threading
 import time
 import traceback
@@ -25,7 +24,7 @@ from types import CodeType
 from typing import Any, Callable, Iterable, Optional
 
 from ..compiler.codegen import CompileError, ModuleCode, generate, py_name
-from ..diagnostics import Diagnostic, error
+from ..diagnostics import error
 from ..loader import LoadResult, load_program
 from ..semantics.checker import CheckedProgram
 from ..semantics import types as T

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Optional
 
 from . import clock as _clock
-from .faults import PlcFault, WatchdogFault
+from .faults import WatchdogFault
 
 INFINITY = math.inf
 REANCHOR_AFTER_NS = 100_000_000
