@@ -293,7 +293,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
                     return 2
                 task.watchdog_ns, task.watchdog_sensitivity = limit, sensitivity
             length = scenario.duration_ns if scenario is not None else duration
-            with _hmi_link(program, project, args) as link, \
+            with _hmi_link(machine, project, args) as link, \
                     _watcher(machine, project, args, length, link) as watcher:
                 link_stats = link.stats if link is not None else None   # also after a fault
                 try:
@@ -357,7 +357,7 @@ class _HmiLinkError(Exception):
     """The HMI link could not start (no hmi extra, a port in use, ...)."""
 
 
-def _hmi_link(program, project, args):
+def _hmi_link(machine, project, args):
     """The OPC UA and Modbus servers the command line asks for, as a context manager
     yielding the exchange (or None): started before the run, stopped after it."""
     from contextlib import contextmanager, nullcontext
@@ -371,13 +371,16 @@ def _hmi_link(program, project, args):
 
         names = list(project.hmi_variables) if project is not None else []
         if args.opcua_all:
-            names += [n for n in all_variables(program) if n not in names]
-        variables = hmi_variables(program, names, project.hmi_units if project else {},
-                                  project.hmi_writable if project else [])
+            names += [n for n in all_variables(machine.program) if n not in names]
+        try:
+            variables = hmi_variables(machine, names, project.hmi_units if project else {},
+                                      project.hmi_writable if project else [])
+        except ValueError as exc:
+            raise _HmiLinkError(f"{project.path}: {exc}") from None
         if args.opcua_all:
-            variables += io_variables(program)
+            variables += io_variables(machine.program)
         exchange = Exchange(variables)
-        exchange.attach(program)
+        exchange.attach(machine.program)
         servers = []
         try:
             if args.opcua:

@@ -165,6 +165,25 @@ class Machine:
                          and _plottable(v.type)]
         return [(name, self._reader(name)) for name in names]
 
+    @staticmethod
+    def is_program_variable(name: str) -> bool:
+        """Whether a column name names a program variable (`Inst.var`, `GLOBALS.var`)
+        rather than a plant signal, a channel's engineering value or a raw address."""
+        return not name.startswith(("plant.", "eng.", "%"))
+
+    def signal_type(self, name: str) -> T.Type:
+        """The ST type of a column's values: a program variable's own, LREAL for plant
+        signals and engineering values, the address size's type for raw I/O (check the
+        name with `columns` first)."""
+        from .runtime.image import SIZE_TYPES, parse_address
+
+        if name.startswith(("plant.", "eng.")):
+            return T.ELEMENTARY["LREAL"]
+        if name.startswith("%"):
+            return T.ELEMENTARY[SIZE_TYPES[parse_address(name)[1]]]
+        instance, _, path = name.partition(".")
+        return self.program.instance(instance).type_of(path)
+
     def _reader(self, name: str) -> Callable[[], Any]:
         if name.startswith("plant."):
             signal = name[len("plant."):]

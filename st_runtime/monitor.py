@@ -389,12 +389,9 @@ def hmi_entries(machine: Any, names: list[str], units: dict[str, str]
 
     entries = []
     for name, read in machine.columns(names):
-        labels: dict[int, str] = {}
-        instance, _, path = name.partition(".")
-        if path and not name.startswith(("plant.", "eng.", "%")):
-            var_type = T.strip(machine.program.instance(instance).type_of(path))
-            if isinstance(var_type, T.EnumType):
-                labels = {value: spelling for spelling, value in var_type.values.values()}
+        var_type = T.strip(machine.signal_type(name))
+        labels = {value: spelling for spelling, value in var_type.values.values()} \
+            if isinstance(var_type, T.EnumType) else {}
         entries.append((name, units.get(name, ""), read, labels))
     return entries
 

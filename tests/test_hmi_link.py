@@ -6,6 +6,7 @@ writes a register the program reads; refused writes; clients that drop mid-sessi
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import socket
 import subprocess
 import sys
@@ -43,6 +44,14 @@ def winder(speed: float):
     return project, program, Machine(program, project.coupling(program))
 
 
+def linked(project, machine) -> Exchange:
+    """An exchange of the project's HMI variables, attached to the machine's program."""
+    exchange = Exchange(hmi_variables(machine, project.hmi_variables, project.hmi_units,
+                                      project.hmi_writable))
+    exchange.attach(machine.program)
+    return exchange
+
+
 # ------------------------------------------------------------------ the exchange
 
 @pytest.mark.parametrize("type_name, value, status", [
@@ -63,9 +72,7 @@ def test_a_real_is_rounded_and_an_int_accepted_within_range():
 
 def test_writes_land_at_the_next_scan_start_and_reads_see_whole_scans():
     project, program, machine = winder(speed=None)
-    exchange = Exchange(hmi_variables(program, project.hmi_variables, project.hmi_units,
-                                      project.hmi_writable))
-    exchange.attach(program)
+    exchange = linked(project, machine)
     with pytest.raises(WriteRefused, match="read-only"):
         exchange.write("GLOBALS.hmiTension", 1.0)
     exchange.write("GLOBALS.hmiTensionSetpoint", 2500.0)
@@ -83,9 +90,7 @@ def opcua_winder():
     from st_runtime.hmi_link.opcua import OpcUaServer
 
     project, program, machine = winder(speed=20.0)
-    exchange = Exchange(hmi_variables(program, project.hmi_variables, project.hmi_units,
-                                      project.hmi_writable))
-    exchange.attach(program)
+    exchange = linked(project, machine)
     field = program.image.field
     field.set_input("%IX8.0", True)
     field.set_input("%IX8.2", True)
@@ -199,6 +204,25 @@ def test_an_opcua_client_that_drops_does_not_stall_the_scans(opcua_winder):
 
 # ------------------------------------------------------------------ Modbus/TCP
 
+@contextlib.contextmanager
+def modbus_running(machine, duration_ns: int):
+    """A Modbus server on the machine's image while the machine runs `duration_ns` in a
+    thread of its own (paced as its task model is)."""
+    from st_runtime.hmi_link.modbus import ModbusServer
+
+    exchange = Exchange([])
+    exchange.attach(machine.program)
+    server = ModbusServer(exchange, port=free_port())
+    server.start()
+    runner = threading.Thread(target=machine.run, args=(duration_ns,), daemon=True)
+    runner.start()
+    try:
+        yield server
+    finally:
+        runner.join(timeout=10)
+        server.stop()
+
+
 ECHO = """
 PROGRAM Echo
 VAR
@@ -250,7 +274,6 @@ def test_modbus_input_registers_are_the_a_d_raw_values():
 def test_a_modbus_holding_register_write_reaches_the_program(tmp_path):
     from pymodbus.client import AsyncModbusTcpClient
 
-    from st_runtime.hmi_link.modbus import ModbusServer
     from st_runtime.machine import Machine
     from st_runtime.runtime.program import load
 
@@ -260,13 +283,7 @@ def test_a_modbus_holding_register_write_reaches_the_program(tmp_path):
     program.task_model(speed=1.0)
     machine = Machine(program)
     program.image.field.set_input("%IX0.1", True)
-    exchange = Exchange([])
-    exchange.attach(program)
-    server = ModbusServer(exchange, port=free_port())
-    server.start()
-    runner = threading.Thread(target=machine.run, args=(3_000_000_000,), daemon=True)
-    runner.start()
-    try:
+    with modbus_running(machine, 3_000_000_000) as server:
         async def session() -> tuple:
             client = AsyncModbusTcpClient("127.0.0.1", port=server.port)
             await client.connect()
@@ -279,9 +296,6 @@ def test_a_modbus_holding_register_write_reaches_the_program(tmp_path):
             client.close()
             return doubled, coils, outside, refused
         doubled, coils, outside, refused = asyncio.run(session())
-    finally:
-        runner.join(timeout=10)
-        server.stop()
     assert doubled == [42]                                  # toHmi := fromHmi * 2
     assert coils[3] is True                                 # lamp := button
     assert outside.isError() and refused.isError()          # illegal data address
@@ -290,18 +304,9 @@ def test_a_modbus_holding_register_write_reaches_the_program(tmp_path):
 @pytest.fixture
 def modbus_winder():
     """The winder running at 20x real time for 60 s with a Modbus server."""
-    from st_runtime.hmi_link.modbus import ModbusServer
-
     project, program, machine = winder(speed=20.0)
-    exchange = Exchange([])
-    exchange.attach(program)
-    server = ModbusServer(exchange, port=free_port())
-    server.start()
-    runner = threading.Thread(target=machine.run, args=(60_000_000_000,), daemon=True)
-    runner.start()
-    yield server, program
-    runner.join(timeout=10)
-    server.stop()
+    with modbus_running(machine, 60_000_000_000) as server:
+        yield server, program
 
 
 def test_a_modbus_client_that_drops_does_not_stall_the_scans(modbus_winder):
@@ -340,9 +345,7 @@ def _served(security):
     from st_runtime.hmi_link.opcua import OpcUaServer
 
     project, program, machine = winder(speed=None)
-    exchange = Exchange(hmi_variables(program, project.hmi_variables, project.hmi_units,
-                                      project.hmi_writable))
-    exchange.attach(program)
+    exchange = linked(project, machine)
     machine.run(100_000_000)
     server = OpcUaServer(exchange, port=free_port(), name="winder", security=security)
     server.start()
@@ -490,7 +493,7 @@ def test_all_variables_and_the_io_image_over_opcua_and_an_io_force(tmp_path):
     project, program, machine = winder(speed=None)
     names = all_variables(program)
     assert "Regulator.aiTensionRaw" in names and "GLOBALS.hmiTension" in names
-    exchange = Exchange(hmi_variables(program, names, {}, []) + io_variables(program))
+    exchange = Exchange(hmi_variables(machine, names, {}, []) + io_variables(program))
     exchange.attach(program)
     program.image.field.set_input("%IX8.2", True)
     machine.run(1_000_000_000)
@@ -518,3 +521,23 @@ def test_all_variables_and_the_io_image_over_opcua_and_an_io_force(tmp_path):
         assert program.instance("GLOBALS").read("hmiEStopActive") is False
     finally:
         server.stop()
+
+
+def test_plant_signals_in_the_hmi_list_are_served_read_only_and_cannot_be_writable(tmp_path):
+    from conftest import copy_winder_without_scenarios
+
+    target = copy_winder_without_scenarios(tmp_path / "w")
+    text = (target / "stplc.toml").read_text()
+    with_plant = text.replace('variables = ["GLOBALS.hmiRun"', 'variables = ["plant.t1", "GLOBALS.hmiRun"')
+    (target / "stplc.toml").write_text(with_plant)
+    done = subprocess.run([sys.executable, "-m", "st_runtime", "run", str(target),
+                           "--duration", "200ms", "--opcua", str(free_port())], cwd=ROOT,
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr
+    (target / "stplc.toml").write_text(with_plant.replace('writable = ["GLOBALS.hmiRun"',
+                                                          'writable = ["plant.t1", "GLOBALS.hmiRun"'))
+    done = subprocess.run([sys.executable, "-m", "st_runtime", "run", str(target),
+                           "--duration", "200ms", "--opcua", str(free_port())], cwd=ROOT,
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2 and "plant.t1 is not a program variable" in done.stderr
+    assert "Traceback" not in done.stderr

@@ -215,6 +215,8 @@ class Exchange:
         variable = self.variables.get(name)
         if variable is None:
             raise WriteRefused("BadNodeIdUnknown", f"no HMI variable {name}")
+        if variable.write is _read_only and not name.startswith("%"):
+            raise WriteRefused("BadNotWritable", f"{name} is a plant signal, not a PLC variable")
         checked = convert(variable.type, value, name)
         with self.lock:
             if name.startswith("%"):
@@ -251,17 +253,28 @@ class Exchange:
             self._pending_image.append(_ImageWrite(area, offset, bit, value))
 
 
-def hmi_variables(program: Any, names: list[str], units: dict[str, str],
+def hmi_variables(machine: Any, names: list[str], units: dict[str, str],
                   writable: list[str]) -> list[Variable]:
-    """The exchange's variables for the names of a project's `[hmi]` table."""
+    """The exchange's variables for the names of a project's `[hmi]` table: anything the
+    machine can record (program variables, plant signals, engineering values, raw I/O),
+    read as the trace reads it. Only program variables can be writable (ValueError)."""
     out = []
-    for name in names:
-        instance, _, path = name.partition(".")
-        view = program.instance(instance)
-        out.append(Variable(name, view.type_of(path), units.get(name, ""), name in writable,
-                            view.reader(path), lambda value, view=view, path=path:
-                            view.write(path, value)))
+    for name, read in machine.columns(names):
+        write: Callable[[Any], None] = _read_only     # plant signals: neither written nor forced
+        if machine.is_program_variable(name):
+            instance, _, path = name.partition(".")
+            view = machine.program.instance(instance)
+            write = lambda value, view=view, path=path: view.write(path, value)
+        elif name in writable:
+            raise ValueError(f"[hmi] writable: {name} is not a program variable; only "
+                             "those can be written from the HMI")
+        out.append(Variable(name, machine.signal_type(name), units.get(name, ""),
+                            name in writable, read, write))
     return out
+
+
+def _read_only(value: Any) -> None:
+    raise WriteRefused("BadNotWritable", "read-only")
 
 
 def io_variables(program: Any) -> list[Variable]:
@@ -279,7 +292,7 @@ def io_variables(program: Any) -> list[Variable]:
         seen[text] = Variable(text, elementary, "", False,
                               lambda side=side, text=text, t=binding.type_name:
                               side.read_address(text, t),
-                              lambda value: None)
+                              _read_only)
     return list(seen.values())
 
 
