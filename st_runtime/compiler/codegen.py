@@ -168,6 +168,7 @@ class Generator:
                  unpreemptible: frozenset[str] = frozenset()):
         self.program = program
         self.register_bits = register_bits
+        self._private_programs: dict[str, bool] = {}   # see _program_keeps_addresses_private
         # Upper-case names of POUs that only the highest-priority task runs: nothing can
         # preempt them, so their statements only account their cost.
         self.unpreemptible = unpreemptible
@@ -402,7 +403,10 @@ class Generator:
                            standard_base=pou.base is not None and pou.base.standard)
         scope = Scope(pou, pou)
         self.emit(1, "def body__(self):", decl.span)
-        self._body_with_temps(pou, decl.body, scope, 2)
+        held = self._hold_in_locals(decl.body, scope, 2)
+        indent = 3 if held else 2
+        self._body_with_temps(pou, decl.body, scope, indent)
+        self._release_held(held, scope, indent)
         self.emit(0, "")
         for m in decl.methods:
             self._method(pou, pou.methods[m.name.upper()], m)
@@ -1054,9 +1058,10 @@ class Generator:
         stop = f"{end_text} + 1" if step > 0 else f"{end_text} - 1"
         if end_value is not None:
             stop = repr(end_value + (1 if step > 0 else -1))
-        held = self._hold_in_locals(s, scope, indent)
+        aliased_before = dict(scope.aliases)
+        held = self._hold_in_locals((s,), scope, indent, keep=counter)
+        place = self.var_place(counter, scope)
         if held:
-            place = self.var_place(counter, scope)
             indent += 1
         self.emit(indent, f"{place} = {start}")
         step_text = f", {step}" if step != 1 else ""
@@ -1081,45 +1086,109 @@ class Generator:
         self.emit(indent, "else:")
         self.emit(indent + 1, f"if {place} {'<=' if step > 0 else '>='} {end_text}:")
         self.emit(indent + 2, f"{place} = {place} + {step}")
+        self._release_held(held, scope, indent)
+        scope.aliases = aliased_before
+        return True
+
+    def _hold_in_locals(self, nodes: tuple, scope: Scope, indent: int,
+                        keep: Optional[VarSymbol] = None) -> list[tuple[VarSymbol, str]]:
+        """Hold the instance variables that the code of `nodes` uses more than once (and
+        `keep`, a loop counter) in Python locals for its duration: a local costs a
+        fraction of an attribute access. Returns those whose value `nodes` may change:
+        the caller stores them back after the code (in a `finally`, also when a fault
+        ends the scan; it emits the `try:` when the list is not empty). Only for code
+        that calls nothing but standard functions and standard FBs (another call could
+        read the instance) and that no task can preempt (a preempting task could)."""
+        if self.timing is not None and self._pou_name not in self.unpreemptible:
+            return []
+        uses: dict[int, list] = {}
+        for node in _walk(nodes):
+            # A pointer or reference may point at a held variable: its reads and writes
+            # would miss the local.
+            if isinstance(node, (A.This, A.Super, A.Deref)) or \
+                    (isinstance(node, A.Assign) and node.op != ":="):
+                return []
+            if isinstance(node, A.Call) and not self._cannot_see_instance(node):
+                return []
+            if isinstance(node, (A.Name, A.Member)) and \
+                    isinstance(self.program.symbol_of(node), PropertySymbol):
+                return []   # a property's code may read the instance
+            if isinstance(node, A.Name):
+                sym = self.program.symbol_of(node)
+                if isinstance(sym, VarSymbol) and _is_reference(sym.type):
+                    return []
+                if isinstance(sym, VarSymbol) and sym.section != "VAR_TEMP" and \
+                        self.var_place(sym, scope).startswith("self.") and not _by_reference(sym):
+                    uses.setdefault(id(sym), [sym, 0])[1] += 1
+        written = []
+        for sym, count in uses.values():
+            if count < 2 and sym is not keep:
+                continue   # loading and storing a variable used once would cost more
+            local = f"{py_name(sym.name)}__l"
+            self.emit(indent, f"{local} = self.{py_name(sym.name)}")
+            scope.aliases[id(sym)] = local
+            if sym is keep or self._writes(nodes, sym) or self._stores_into(nodes, sym):
+                written.append((sym, local))
+        if written:
+            self.emit(indent, "try:")
+        return written
+
+    def _cannot_see_instance(self, call: A.Call) -> bool:
+        """Whether the code `call` runs cannot see the calling instance: a standard
+        function or conversion (not ADR/REF), a standard FB instance's body, and, called
+        from a PROGRAM that takes no address of its variables, a user FB instance or
+        FUNCTION given no VAR_IN_OUT (nothing in ST can name a program instance)."""
+        callee = self.program.symbol_of(call.callee)
+        if isinstance(callee, (SL.StdFunction, Conversion)):
+            return getattr(callee, "name", "") not in ("ADR", "REF")
+        called = self.program.types.get(id(call.callee))
+        instance = T.strip(called) if called is not None and not isinstance(callee, PouSymbol) \
+            else None
+        if isinstance(instance, T.PouInstanceType) and instance.pou.standard:
+            return True
+        user_fb = isinstance(instance, T.PouInstanceType) and instance.pou.kind == "FUNCTION_BLOCK"
+        function = isinstance(callee, PouSymbol) and callee.kind == "FUNCTION"
+        if not (user_fb or function) or not self._program_keeps_addresses_private():
+            return False
+        for i in range(len(call.args)):
+            param = self._param_of(call, i)
+            if param is None or _by_reference(param):
+                return False
+        return True
+
+    def _program_keeps_addresses_private(self) -> bool:
+        """Whether the POU being generated is a PROGRAM none of whose code takes an
+        address or a reference (ADR, REF, REF=)."""
+        known = self._private_programs.get(self._pou_name)
+        if known is None:
+            pou = self.program.scope.pous.get(self._pou_name)
+            known = pou is not None and pou.kind == "PROGRAM" and not any(
+                (isinstance(node, A.Assign) and node.op == "REF=") or
+                (isinstance(node, A.Call) and isinstance(
+                    callee := self.program.symbol_of(node.callee), SL.StdFunction)
+                 and callee.name in ("ADR", "REF"))
+                for node in _walk((pou.decl,)))
+            self._private_programs[self._pou_name] = known
+        return known
+
+    def _release_held(self, held: list[tuple[VarSymbol, str]], scope: Scope, indent: int) -> None:
+        """Close what `_hold_in_locals` opened: store the changed locals back."""
         if held:
             self.emit(indent - 1, "finally:")
             for sym, local in held:
                 self.emit(indent, f"self.{py_name(sym.name)} = {local}")
-                del scope.aliases[id(sym)]
-        return True
 
-    def _hold_in_locals(self, s: A.For, scope: Scope, indent: int) -> list[tuple[VarSymbol, str]]:
-        """Hold the instance variables a loop uses in Python locals for its duration (a
-        local costs a fraction of an attribute access) and store them back after it, also
-        when a fault ends the scan. Only for loops that call nothing but standard
-        functions (a call could read the instance) and in code no task can preempt."""
-        if self.timing is not None and self._pou_name not in self.unpreemptible:
-            return []   # a preempting task could read the instance meanwhile
-        used: list[VarSymbol] = []
-        for node in _walk((s.var, s.body)):
-            if isinstance(node, (A.This, A.Super)) or (isinstance(node, A.Assign) and node.op != ":="):
-                return []
-            if isinstance(node, A.Call):
-                callee = self.program.symbol_of(node.callee)
-                if not isinstance(callee, (SL.StdFunction, Conversion)) or \
-                        getattr(callee, "name", "") in ("ADR", "REF"):
-                    return []
-            if isinstance(node, A.Name):
-                sym = self.program.symbol_of(node)
-                if isinstance(sym, VarSymbol) and self.var_place(sym, scope).startswith("self.") \
-                        and not _by_reference(sym) and not _is_reference(sym.type) \
-                        and all(u is not sym for u in used):
-                    used.append(sym)
-        if not used:
-            return []
-        held = []
-        for sym in used:
-            local = f"{py_name(sym.name)}__l"
-            self.emit(indent, f"{local} = self.{py_name(sym.name)}")
-            scope.aliases[id(sym)] = local
-            held.append((sym, local))
-        self.emit(indent, "try:")
-        return held
+    def _stores_into(self, body: tuple, sym: VarSymbol) -> bool:
+        """True when a statement of `body` assigns a part of variable `sym` (a bit, an
+        element, a field): a held integer changes with its bits."""
+        for node in _walk(body):
+            if isinstance(node, A.Assign):
+                target = node.target
+                while isinstance(target, (A.Member, A.BitAccess, A.Index)):
+                    target = target.base
+                if isinstance(target, A.Name) and self.program.symbol_of(target) is sym:
+                    return True
+        return False
 
     def _writes(self, body: tuple, sym: VarSymbol) -> bool:
         """True when a statement of `body` may change variable `sym` (assigns it, passes
@@ -1961,11 +2030,17 @@ class Generator:
 
 def _wrap_text(text: str, width: int, signed: bool) -> str:
     """Python text wrapping the integer `text` to `width` bits. Written inline rather than
-    as a call: a store that may overflow pays two operators instead of a function call."""
+    as a call: a store that may overflow pays two operators instead of a function call.
+
+    A signed wrap tests the range first and only folds a value that is outside it: two
+    comparisons of the usual in-range value cost about 40 % less than the add-and-mask.
+    One temporary name serves every wrap, nested ones too: an inner wrap has produced
+    its value before the outer one assigns the name."""
     mask = (1 << width) - 1
     if signed:
         half = 1 << (width - 1)
-        return f"(((({text}) + {half}) & {mask}) - {half})"
+        return (f"(w__ if {-half} <= (w__ := {text}) <= {half - 1} "
+                f"else ((w__ + {half}) & {mask}) - {half})")
     return f"(({text}) & {mask})"
 
 
