@@ -168,7 +168,9 @@ class Generator:
                  unpreemptible: frozenset[str] = frozenset()):
         self.program = program
         self.register_bits = register_bits
-        self._private_programs: dict[str, bool] = {}   # see _program_keeps_addresses_private
+        # see _program_keeps_addresses_private
+        self._private_programs: dict[str, bool] = {}
+        self._named_programs: Optional[set[str]] = None
         # Upper-case names of POUs that only the highest-priority task runs: nothing can
         # preempt them, so their statements only account their cost.
         self.unpreemptible = unpreemptible
@@ -1158,16 +1160,23 @@ class Generator:
 
     def _program_keeps_addresses_private(self) -> bool:
         """Whether the POU being generated is a PROGRAM none of whose code takes an
-        address or a reference (ADR, REF, REF=)."""
+        address or a reference (ADR, REF, REF=) and that no POU names (`Main.x`)."""
+        if self._named_programs is None:
+            self._named_programs = {
+                sym.name.upper() for pou in self.program.scope.pous.values()
+                if pou.decl is not None for node in _walk((pou.decl,))
+                if isinstance(node, A.Name) and isinstance(
+                    sym := self.program.symbol_of(node), PouSymbol) and sym.kind == "PROGRAM"}
         known = self._private_programs.get(self._pou_name)
         if known is None:
             pou = self.program.scope.pous.get(self._pou_name)
-            known = pou is not None and pou.kind == "PROGRAM" and not any(
-                (isinstance(node, A.Assign) and node.op == "REF=") or
-                (isinstance(node, A.Call) and isinstance(
-                    callee := self.program.symbol_of(node.callee), SL.StdFunction)
-                 and callee.name in ("ADR", "REF"))
-                for node in _walk((pou.decl,)))
+            known = pou is not None and pou.kind == "PROGRAM" and \
+                self._pou_name not in self._named_programs and not any(
+                    (isinstance(node, A.Assign) and node.op == "REF=") or
+                    (isinstance(node, A.Call) and isinstance(
+                        callee := self.program.symbol_of(node.callee), SL.StdFunction)
+                     and callee.name in ("ADR", "REF"))
+                    for node in _walk((pou.decl,)))
             self._private_programs[self._pou_name] = known
         return known
 
@@ -1957,7 +1966,10 @@ class Generator:
         limit = 255   # STRING(255): what CODESYS's string functions take and return
         lengths = [a.strlen for a in args]
         known = [n for n in lengths if n is not None]
-        fits = len(known) == len(lengths) and all(n <= limit for n in known)
+        # The string arguments (the others are lengths and positions, of no length).
+        strings = range(len(args)) if name == "CONCAT" else \
+            (0, 1) if name in ("FIND", "INSERT", "REPLACE") else (0,)
+        fits = all(lengths[i] is not None and lengths[i] <= limit for i in strings)
         texts = [a.text for a in args]
         if fits and name == "CONCAT":
             total = sum(n for n in lengths if n is not None)
@@ -1987,7 +1999,7 @@ class Generator:
         text = f"{fn}({', '.join(texts)})"
         if name in ("LEN", "FIND"):
             return Code(text, 8)
-        longest = max(known) if name in ("LEFT", "RIGHT", "MID", "DELETE") and known else limit
+        longest = lengths[0] if name in ("LEFT", "RIGHT", "MID", "DELETE") and fits else limit
         return Code(text, 0, strlen=min(limit, longest if fits else limit))
 
     def _type_fold(self, node: A.Binary, t: T.Type) -> None:
