@@ -28,6 +28,8 @@ import math
 import warnings
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from functools import lru_cache
+from typing import Optional
 
 import numpy as np
 
@@ -79,6 +81,43 @@ def rk4_batch(f_batch: BatchDerivative, t: float, X: np.ndarray, dt: float,
     return X + (dX1 + 2.0 * (dX2 + dX3) + dX4) * (1.0 / 6.0)                           # (7)
 
 
+@lru_cache(maxsize=64)
+def scalar_rk4(n_states: int, inputs: tuple[str, ...]) -> Callable:
+    """`rk4_step` written out for a plant of `n_states` states whose derivative has a
+    scalar form (`Plant.scalar_rates`): `step(f, c, x, u, dt)` returns the same list,
+    bit for bit, as `rk4_step` with `f(c, x_0, ..., x_n-1, u[inputs[0]], ...)`.
+
+    A deliberate speed trick: the general step builds eleven lists per step and calls
+    the derivative through a list interface; this one keeps every number in a local.
+    It is generated, not written out per plant, so there is one RK4 in the code: the
+    generated lines perform the operations of `rk4_step`, in its order.
+    """
+    xs = [f"x{i}" for i in range(n_states)]
+    us = [f"u{i}" for i in range(len(inputs))]
+
+    def stage(scale: str, deltas: Optional[str]) -> str:
+        if deltas is None:
+            args = xs
+        else:
+            args = [f"x{i} + {scale}{deltas}{i}" for i in range(n_states)]
+        return f"f(c, {', '.join(args + us)})"
+
+    lines = [f"def step(f, c, x, u, dt):",
+             f"    {', '.join(xs)}, = x"]
+    lines += [f"    u{i} = u[{name!r}]" for i, name in enumerate(inputs)]
+    for k, (scale, deltas) in enumerate([("", None), ("0.5 * ", "a"), ("0.5 * ", "b"),
+                                         ("", "e")]):
+        name = "abeg"[k]
+        lines.append(f"    d = {stage(scale, deltas)}")
+        lines += [f"    {name}{i} = dt * d[{i}]" for i in range(n_states)]
+    lines.append("    return [" + ", ".join(
+        f"x{i} + (a{i} + 2.0 * (b{i} + e{i}) + g{i}) * (1.0 / 6.0)"
+        for i in range(n_states)) + "]")
+    namespace: dict = {}
+    exec(compile("\n".join(lines), f"<scalar rk4, {n_states} states>", "exec"), namespace)
+    return namespace["step"]
+
+
 class Integrator:
     """Steps one plant by a fixed `dt` (s), as `substeps` RK4 steps of dt/substeps each.
 
@@ -117,6 +156,15 @@ class Integrator:
         """
         h = self.dt / self.substeps
         plant = self.plant
+        scalar = plant.scalar_rates()
+        if scalar is not None:
+            rates, coefficients = scalar
+            step, x = scalar_rk4(len(self.x), plant.inputs), self.x
+            for _ in range(self.substeps):
+                x = step(rates, coefficients, x, u, h)
+            self.x = x
+            self.steps += 1
+            return x
         t, x, f = self.t, self.x, plant.derivatives
         for i in range(self.substeps):
             start = t + i * h

@@ -22,8 +22,8 @@ Conventions, shared by every plant:
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Mapping
-from typing import Any
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any, Optional
 
 
 class Plant(ABC):
@@ -50,6 +50,14 @@ class Plant(ABC):
     def output(self, x: list[float], u: Mapping[str, float]) -> dict[str, float]:
         """The signals named by `outputs` for state `x` and inputs `u`."""
         return dict(zip(self.states, x))
+
+    def scalar_rates(self) -> Optional[tuple[Callable[..., Sequence[float]], Any]]:
+        """The derivative in scalar form, for the integrator's fast step: `(f, c)` with
+        `f(c, x_0, ..., x_n-1, u_0, ..., u_m-1)` returning dx/dt in `states` order (the
+        inputs in `inputs` order), equal to `derivatives`. Only for a plant that is
+        time-invariant and purely continuous (its `begin_step` and `end_step` do
+        nothing). The default: None, the integrator calls `derivatives`."""
+        return None
 
     def begin_step(self, t: float, x: list[float], u: Mapping[str, float]) -> list[float]:
         """Called by the integrator at the start of every (sub-)step; returns the state to

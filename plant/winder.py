@@ -501,6 +501,11 @@ class Winder(Plant):
         super().check_parameters(changes)
         return replace(self.params, **{k: float(v) for k, v in changes.items()})
 
+    def scalar_rates(self):
+        """`winder_rates` with the present coefficients, for the paper's model (the
+        future-work options change the states or make the plant hybrid: None)."""
+        return (winder_rates, self.coefficients) if self.params.paper_model else None
+
     def derivatives(self, t: float, x: list[float], u: Mapping[str, float]) -> list[float]:
         """dx/dt of equations (8)-(12); `u` holds V (V) and v2ref (m/s)."""
         p, v1, t1, n, v2 = x

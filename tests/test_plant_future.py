@@ -375,3 +375,11 @@ def test_the_batch_integrator_refuses_the_options(paper, friction, rolling):
             WinderBatch([paper, prm])
     data = tomllib.loads(future_toml())
     assert params_from_mapping(data).build_down
+
+
+def test_only_the_papers_continuous_model_has_a_scalar_form(paper, friction, rolling):
+    """The integrator's fast step is for the paper's model; the hybrid friction brake
+    and the build-down's sixth state take the general path."""
+    assert Winder(paper).scalar_rates() is not None
+    assert Winder(friction).scalar_rates() is None
+    assert Winder(rolling).scalar_rates() is None

@@ -16,7 +16,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from plant.integrators import (RK4_MARGIN, Integrator, checked_integrator, jacobian,
-                               rk4_batch, rk4_step, stability_report)
+                               rk4_batch, rk4_step, scalar_rk4, stability_report)
 from plant.model import Plant
 from plant.winder import (DEFAULT_PARAMS_PATH, Winder, WinderBatch, WinderParams, load_params,
                           span_tension_rate, steady_state, windup_speed_loop_poles)
@@ -170,6 +170,29 @@ def test_batch_integrator_equals_scalar(params):
         for i, integrator in enumerate(scalars):
             integrator.step({"V": U["V"][i], "v2ref": U["v2ref"][i]})
     np.testing.assert_allclose(X, [integrator.x for integrator in scalars], rtol=1e-13)
+
+
+def test_scalar_rk4_is_rk4_step_bit_for_bit(params):
+    """The integrator's fast step (generated from the scalar derivative) gives exactly
+    the numbers of the paper's RK4 through `derivatives`, over a run with changing
+    inputs, also after a parameter change and with sub-steps."""
+    plant = Winder(params)
+    step = scalar_rk4(len(plant.states), plant.inputs)
+    x = plant.initial_state()
+    for k in range(3000):
+        if k == 1500:
+            plant.set_parameters({"K_EP": params.K_EP * 0.7, "J1": params.J1 * 1.3})
+        u = {"V": 3.0 + math.sin(k / 40.0), "v2ref": min(25.0, 0.02 * k)}
+        fast = step(*plant.scalar_rates(), x, u, DT)
+        assert fast == rk4_step(plant.derivatives, 0.0, x, DT, u), k
+        x = fast
+    assert abs(x[2]) > 1.0                                        # the web is under tension
+    fast, slow = Integrator(plant, DT, substeps=3, x=x), Integrator(plant, DT, substeps=3, x=x)
+    slow_plant = Winder(plant.params)
+    slow_plant.scalar_rates = lambda: None                        # the general path
+    slow.plant = slow_plant
+    for _ in range(50):
+        assert fast.step({"V": 4.0, "v2ref": 20.0}) == slow.step({"V": 4.0, "v2ref": 20.0})
 
 
 def test_jacobian_recovers_linear_terms(params, running):

@@ -289,6 +289,7 @@ class ImageSide:
 
     def __init__(self, areas: dict[str, _Area]):
         self._areas = areas
+        self._getters: dict[tuple[str, Optional[str]], Callable[[], Any]] = {}
 
     def area_bytes(self, area: str) -> int:
         """The size in bytes of area 'I', 'Q' or 'M'."""
@@ -315,7 +316,25 @@ class ImageSide:
 
     def read_address(self, text: str, type_name: Optional[str] = None) -> Any:
         """Read an address given as text ('%IW2'); raw unless a type name is given."""
-        return self._get(_text_slot(text, type_name))
+        get = self._getters.get((text, type_name))
+        if get is None:
+            get = self._getters[(text, type_name)] = self.getter(_text_slot(text, type_name))
+        return get()
+
+    def getter(self, slot: _Slot) -> Callable[[], Any]:
+        """A function reading the value at `slot`, with the address checked once (the
+        D/A channels and the speed reference read their outputs at every plant step)."""
+        area = self._areas[slot.area]
+        area._check(slot)
+        data, offset = area.data, slot.offset
+        codec = _STRUCTS.get((slot.codec.kind, slot.size))
+        if codec is not None:
+            unpack_from = codec.unpack_from
+            return lambda: unpack_from(data, offset)[0]
+        if slot.size == "X":
+            bit = slot.bit
+            return lambda: bool((data[offset] >> bit) & 1)
+        return lambda: self._get(slot)
 
     def write_address(self, text: str, value: Any, type_name: Optional[str] = None) -> None:
         """Write an address given as text ('%QX0.1'); raw unless a type name is given."""
@@ -335,6 +354,7 @@ class FieldImage(ImageSide):
     def __init__(self, areas: dict[str, _Area]):
         super().__init__(areas)
         self._setters: dict[tuple[str, Optional[str]], Callable[[Any], None]] = {}
+        self._output_getters: dict[tuple[str, Optional[str]], Callable[[], Any]] = {}
 
     def set_input(self, address_text: str, value: Any, type_name: Optional[str] = None) -> None:
         """Drive an input: `set_input('%IX0.1', True)`, `set_input('%IW2', 1234)`,
@@ -349,22 +369,33 @@ class FieldImage(ImageSide):
     def get_output(self, address_text: str, type_name: Optional[str] = None) -> Any:
         """Read an output as last flushed by a task: raw unsigned (bool for a bit) when
         type_name is None, else decoded: `get_output('%QW0', 'INT')`."""
-        slot = _text_slot(address_text, type_name)
-        self._require_area(slot, "Q", "get_output")
-        return self._get(slot)
+        get = self._output_getters.get((address_text, type_name))
+        if get is None:
+            slot = _text_slot(address_text, type_name)
+            self._require_area(slot, "Q", "get_output")
+            get = self._output_getters[(address_text, type_name)] = self.getter(slot)
+        return get()
 
     def _setter(self, slot: _Slot) -> Callable[[Any], None]:
         """A function storing a value at `slot`, with the address checked once. The A/D
-        channels drive their inputs at every plant step; this makes that a slice store."""
+        channels drive their inputs at every plant step; this makes that one struct
+        store (a value it refuses goes through the codec, which says why)."""
         area = self._areas[slot.area]
-        end = area._check(slot)
+        area._check(slot)
         data, codec, text, offset = area.data, slot.codec, slot.text, slot.offset
-        if slot.size == "X":
+        packer = _STRUCTS.get((codec.kind, slot.size))
+        if packer is None:
             return lambda value: area.write(slot, codec.encode(value, text))
-        width = end - offset
+        pack_into = packer.pack_into
 
         def put(value: Any) -> None:
-            data[offset:end] = codec.encode(value, text).to_bytes(width, "little")
+            if value.__class__ is int:
+                try:
+                    pack_into(data, offset, value)
+                    return
+                except struct.error:
+                    pass
+            area.write(slot, codec.encode(value, text))
 
         return put
 
@@ -439,6 +470,46 @@ class ProcessImage(ImageSide):
             if binding.slot.area in "QM":
                 self._put(binding.slot, getattr(binding.instance, binding.attribute))
 
+    def scan_io(self, bindings: Iterable[Binding]) -> tuple[Callable[[], None], Callable[[], None]]:
+        """`begin_scan` and `end_scan` for one fixed list of bindings, as two functions
+        made for it: each binding's bytes are reached through a precompiled struct at
+        its offset (a task's scan calls them every cycle; the general path decodes
+        through the codec and the area at each access, several times slower)."""
+        bindings = list(bindings)
+        task_in, field_in = self._areas["I"].data, self.field._areas["I"].data
+        task_q, field_q = self._areas["Q"].data, self.field._areas["Q"].data
+        loads, stores = [], []
+        for binding in bindings:
+            slot = binding.slot
+            self._areas[slot.area]._check(slot)
+            data = self._areas[slot.area].data
+            codec = _STRUCTS.get((slot.codec.kind, slot.size))
+            if slot.area in "IM":
+                loads.append(_loader(binding, slot, data, codec, self))
+            if slot.area in "QM":
+                stores.append(_storer(binding, slot, data, codec, self))
+        forces = self.forces
+
+        def begin() -> None:
+            task_in[:] = field_in
+            if forces:
+                for slot, value in forces.values():
+                    if slot.area in "IM":
+                        self._put(slot, value)
+            for load in loads:
+                load()
+
+        def end() -> None:
+            for store in stores:
+                store()
+            field_q[:] = task_q
+            if forces:
+                for slot, value in forces.values():
+                    if slot.area == "Q":
+                        self.field._put(slot, value)
+
+        return begin, end
+
     def begin_scan(self, bindings: Iterable[Binding]) -> None:
         """Scan start of a task: latch the inputs, then load its located variables."""
         self.latch_inputs()
@@ -448,6 +519,52 @@ class ProcessImage(ImageSide):
         """Scan end of a task: store its located variables, then flush the outputs."""
         self.store_outputs(bindings)
         self.flush_outputs()
+
+
+# ---------------------------------------------------------------- scan I/O
+
+_STRUCTS = {("signed", "B"): struct.Struct("<b"), ("signed", "W"): struct.Struct("<h"),
+            ("signed", "D"): struct.Struct("<i"), ("signed", "L"): struct.Struct("<q"),
+            ("unsigned", "B"): struct.Struct("<B"), ("unsigned", "W"): struct.Struct("<H"),
+            ("unsigned", "D"): struct.Struct("<I"), ("unsigned", "L"): struct.Struct("<Q"),
+            ("real", "L"): struct.Struct("<d")}
+"""The values whose bytes a struct format reads and writes exactly as their codec does
+(a REAL is rounded by its codec; a CHAR, a bit and a REAL take the codec's path)."""
+
+
+def _loader(binding: "Binding", slot: _Slot, data: bytearray, codec: Optional[struct.Struct],
+            side: ImageSide) -> Callable[[], None]:
+    """A function copying the image value at `slot` into the bound variable."""
+    instance, attribute, offset = binding.instance, binding.attribute, slot.offset
+    if codec is not None:
+        unpack_from = codec.unpack_from
+        return lambda: setattr(instance, attribute, unpack_from(data, offset)[0])
+    if slot.size == "X":
+        bit = slot.bit
+        return lambda: setattr(instance, attribute, bool((data[offset] >> bit) & 1))
+    return lambda: setattr(instance, attribute, side._get(slot))
+
+
+def _storer(binding: "Binding", slot: _Slot, data: bytearray, codec: Optional[struct.Struct],
+            side: ImageSide) -> Callable[[], None]:
+    """A function copying the bound variable into the image at `slot`. The program's
+    variables always hold values of their type, so a struct that refuses one (an engine
+    bug) raises struct.error rather than storing something else."""
+    instance, attribute, offset = binding.instance, binding.attribute, slot.offset
+    if codec is not None:
+        pack_into = codec.pack_into
+        return lambda: pack_into(data, offset, getattr(instance, attribute))
+    if slot.size == "X":
+        mask = 1 << slot.bit
+
+        def store_bit() -> None:
+            if getattr(instance, attribute):
+                data[offset] |= mask
+            else:
+                data[offset] &= ~mask & 0xFF
+
+        return store_bit
+    return lambda: side._put(slot, getattr(instance, attribute))
 
 
 # ---------------------------------------------------------------- bindings

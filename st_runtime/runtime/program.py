@@ -277,6 +277,7 @@ class Program:
         # Modelled cost of copying the located variables in and out (virtual time only).
         io_cost = self.profile.io_ns * len(bindings) if self.timing == "virtual" else 0
         namespace = self.namespace
+        begin_io, end_io = image.scan_io(bindings)
 
         def scan() -> None:
             outermost = watchdog.started is None
@@ -285,10 +286,10 @@ class Program:
             if io_cost:
                 namespace["CPU"].t += io_cost
             try:
-                image.begin_scan(bindings)
+                begin_io()
                 for step in steps:
                     self._guarded(step)
-                image.end_scan(bindings)
+                end_io()
             finally:
                 if outermost:
                     watchdog.started = None
