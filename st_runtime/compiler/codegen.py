@@ -20,6 +20,8 @@ Python exception raised in generated code is reported at the ST statement.
 from __future__ import annotations
 
 import keyword
+import math
+import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
@@ -29,6 +31,7 @@ from ..semantics import stdlib as SL
 from ..semantics import types as T
 from ..semantics.checker import ActionRef, CheckedProgram, Conversion, ResultValue
 from ..semantics.index import PouSymbol, PropertySymbol, VarSymbol
+from ..runtime.values import to_real
 from ..source import Span
 
 # Width of the intermediate results of integer arithmetic: CODESYS computes in the target's
@@ -742,6 +745,10 @@ class Generator:
                     return code.text
                 if _int_bits(source) is not None and _magnitude(source) > 53:
                     return f"rt__int_to_real({code.text})"   # LINT/ULINT: round once
+                constant = _number_literal(code.text)
+                if constant is not None and math.isfinite(to_real(constant)) and \
+                        abs(constant) < (1 << 53):
+                    return repr(to_real(constant))          # rounded here, not at each store
                 return f"rt__to_real({code.text})"
             if _int_bits(source) is not None:
                 return f"b__float({code.text})"
@@ -1605,6 +1612,10 @@ class Generator:
                 return self._by_constant(op, left, divisor, t, scope)
         if op == "/":
             if real or not (_int_bits(lt) and _int_bits(rt)) and _is_real(lt):
+                divisor = _number_literal(right.text)
+                if divisor is not None and divisor != 0.0:
+                    # No division by zero to turn into ±inf/NaN: Python's own operator.
+                    return Code(f"({left.text} / {right.text})", 0)
                 return Code(f"rt__fdiv({left.text}, {right.text})", 0)
             if _int_bits(t) is not None and T.strip(t).category == "time":
                 if _is_real(rt):
@@ -2038,6 +2049,17 @@ class Generator:
             else:
                 code.strlen = 255
         return code
+
+
+_NUMBER = re.compile(r"\(?-?(?:\d+\.?\d*(?:e[+-]?\d+)?|\.\d+(?:e[+-]?\d+)?)\)?", re.IGNORECASE)
+
+
+def _number_literal(text: str) -> Optional[float]:
+    """The value of Python text that is a number literal (`10.0`, `(-5)`, `1e-05`), else
+    None."""
+    if not _NUMBER.fullmatch(text) or text.count("(") != text.count(")"):
+        return None
+    return float(text.strip("()"))
 
 
 def _wrap_text(text: str, width: int, signed: bool) -> str:

@@ -68,6 +68,10 @@ class AnalogInput(Channel):
         # The plant step is nearly always the same, so exp() runs once, not every step.
         self._alpha_dt: Optional[float] = None
         self._alpha = 1.0
+        # Checked once per distinct step and per field image rather than at every step.
+        self._dt_checked: Optional[float] = None
+        self._field: Optional[FieldImage] = None
+        self._put: Any = None
 
     @property
     def step(self) -> float:
@@ -108,8 +112,14 @@ class AnalogInput(Channel):
 
     def plant_step(self, values: PlantValues, dt: float) -> None:
         """Advance the input filter by one plant step of dt seconds."""
-        value = self.value_of(values)
-        dt = check_dt(self.where, dt)
+        try:
+            value = values[self.signal]
+        except (KeyError, TypeError):
+            value = None
+        if value.__class__ is not float:
+            value = self.value_of(values)     # a bare number, an int, or a missing signal
+        if dt != self._dt_checked:
+            dt = self._dt_checked = check_dt(self.where, dt)
         if self.value is None or self.filter_tau == 0.0:
             self.value = value
             return
@@ -127,6 +137,10 @@ class AnalogInput(Channel):
         if self.noise_std > 0.0:
             eng += self.rng.gauss(0.0, self.noise_std)
         raw = self.raw_for(eng)
-        field.set_input(self.address, raw, self.type_name)
+        if field is not self._field:
+            field.set_input(self.address, raw, self.type_name)   # checks the address
+            self._field, self._put = field, field.setter(self.address, self.type_name)
+        else:
+            self._put(raw)
         self.raw = raw
         return raw

@@ -359,12 +359,17 @@ class FieldImage(ImageSide):
     def set_input(self, address_text: str, value: Any, type_name: Optional[str] = None) -> None:
         """Drive an input: `set_input('%IX0.1', True)`, `set_input('%IW2', 1234)`,
         `set_input('%ID4', 2.5, 'REAL')`. The task sees it after its next latch."""
+        self.setter(address_text, type_name)(value)
+
+    def setter(self, address_text: str, type_name: Optional[str] = None) -> Callable[[Any], None]:
+        """The function `set_input(address_text, ..., type_name)` stores with (for a
+        channel that drives its input at every plant step)."""
         put = self._setters.get((address_text, type_name))
         if put is None:
             slot = _text_slot(address_text, type_name)
             self._require_area(slot, "I", "set_input")
             put = self._setters[(address_text, type_name)] = self._setter(slot)
-        put(value)
+        return put
 
     def get_output(self, address_text: str, type_name: Optional[str] = None) -> Any:
         """Read an output as last flushed by a task: raw unsigned (bool for a bit) when

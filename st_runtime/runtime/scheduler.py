@@ -36,12 +36,16 @@ base anew: the gap was a pause, not lateness to catch up on."""
 
 class _Spread:
     """Count, min, max, mean and p99 of a stream of durations in bounded memory: exact
-    min/max/mean, the p99 from a histogram with buckets 1 % wide (deterministic), and the
-    latest `keep` values (default KEEP; for inspection, tests and scenario checks). A 24 h run of a 1 ms task adds no
-    memory."""
+    min/max/mean, the p99 from a histogram with buckets under 1 % wide (deterministic),
+    and the latest `keep` values (default KEEP; for inspection, tests and scenario
+    checks). A 24 h run of a 1 ms task adds no memory.
+
+    Buckets: a duration below 256 ns has one of its own; a longer one goes with those
+    that share its bit length and its top 8 bits, a bucket 1/128..1/255 of its values
+    wide. Bit operations rather than a logarithm: every scan of every task adds three
+    durations."""
 
     KEEP = 10_000
-    _STEP = math.log(1.01)
 
     def __init__(self, keep: int = KEEP) -> None:
         self.count = 0
@@ -49,19 +53,36 @@ class _Spread:
         self.low: Optional[int] = None
         self.high: Optional[int] = None
         self.last: Optional[int] = None
-        self.recent: deque[int] = deque(maxlen=keep)
+        self.recent: Optional[deque[int]] = deque(maxlen=keep) if keep else None
         self.buckets: dict[int, int] = {}
 
     def add(self, value: int) -> None:
-        """Add one duration (ns)."""
+        """Add one duration (ns, an int)."""
         self.count += 1
         self.total += value
         self.last = value
-        self.low = value if self.low is None or value < self.low else self.low
-        self.high = value if self.high is None or value > self.high else self.high
-        self.recent.append(value)
-        key = -1 if value <= 0 else int(math.log(value) / self._STEP)
-        self.buckets[key] = self.buckets.get(key, 0) + 1
+        if self.low is None:
+            self.low = self.high = value
+        elif value < self.low:
+            self.low = value
+        elif value > self.high:
+            self.high = value
+        if self.recent is not None:
+            self.recent.append(value)
+        if value < 256:
+            key = value if value >= 0 else -1
+        else:
+            shift = value.bit_length() - 8
+            key = (shift << 8) | (value >> shift)
+        buckets = self.buckets
+        buckets[key] = buckets.get(key, 0) + 1
+
+    @staticmethod
+    def _upper_edge(key: int) -> int:
+        """The end of a bucket's values (see the class docstring)."""
+        if key < 256:
+            return max(key, 0)
+        return ((key & 255) + 1) << (key >> 8)
 
     def p99(self) -> Optional[float]:
         """The 99th percentile: the upper edge of its bucket, capped by the maximum."""
@@ -72,8 +93,7 @@ class _Spread:
         for key in sorted(self.buckets):
             seen += self.buckets[key]
             if seen >= rank:
-                edge = 0 if key < 0 else math.exp((key + 1) * self._STEP)
-                return min(edge, self.high)
+                return min(self._upper_edge(key), self.high)
         return self.high
 
     def summary(self) -> dict[str, Optional[float]]:
@@ -210,6 +230,8 @@ class Scheduler:
         self.fifo = False       # whether it was granted
         for task in self.tasks:
             task.next_due = INFINITY if task.trigger is not None else 0
+        self._event_tasks = [t for t in self.tasks if t.trigger is not None]
+        self._higher: dict[float, list[Task]] = {}   # priority -> the tasks above it
 
     # ---------------------------------------------------------------- time
 
@@ -220,7 +242,13 @@ class Scheduler:
     def _update_due(self, priority: float) -> None:
         # Tasks due at or after the end of the run do not start (a scan in progress at
         # the end completes, without further interrupts).
-        due = min((t.next_due for t in self.tasks if t.priority < priority), default=INFINITY)
+        higher = self._higher.get(priority)
+        if higher is None:
+            higher = self._higher[priority] = [t for t in self.tasks if t.priority < priority]
+        due = INFINITY
+        for task in higher:
+            if task.next_due < due:
+                due = task.next_due
         self.cpu.due = due if due < self.end else INFINITY
 
     # ---------------------------------------------------------------- running
@@ -248,16 +276,22 @@ class Scheduler:
             if self.want_fifo and not self.fifo:
                 self.fifo = _try_fifo()
         try:
+            tasks, events = self.tasks, self._event_tasks
             while True:
                 now = self.now()
                 if now >= end:
                     break
-                self._poll_events(now)
-                ready = [t for t in self.tasks if t.next_due <= now]
-                if ready:
-                    self._run_task(ready[0])
+                if events:
+                    self._poll_events(now)
+                for task in tasks:            # by priority: the first due one runs
+                    if task.next_due <= now:
+                        break
+                else:
+                    task = None
+                if task is not None:
+                    self._run_task(task)
                     continue
-                upcoming = min((t.next_due for t in self.tasks), default=INFINITY)
+                upcoming = min((t.next_due for t in tasks), default=INFINITY)
                 if upcoming >= end:
                     if self.realtime or self.speed:
                         self._idle_until(end)      # a paced run lasts its whole duration
@@ -284,9 +318,8 @@ class Scheduler:
         self._update_due(below_priority)
 
     def _poll_events(self, now: float) -> None:
-        for task in self.tasks:
-            if task.trigger is not None:
-                task.poll_trigger(now)
+        for task in self._event_tasks:
+            task.poll_trigger(now)
 
     def _idle_until(self, when: float) -> None:
         if not self.realtime:
@@ -336,7 +369,8 @@ class Scheduler:
         task.stats.record(exec_ns, time.perf_counter_ns() - host_start, int(start - due),
                           exec_ns - nested)
         self._next_due(task, due, end)
-        self._check_watchdog(task, exec_ns)
+        if task.watchdog_ns is not None:
+            self._check_watchdog(task, exec_ns)
         self._update_due(cpu.running[-1].priority if cpu.running else math.inf)
 
     def _next_due(self, task: Task, due: float, end: float) -> None:
