@@ -102,7 +102,7 @@ def scalar_rk4(n_states: int, inputs: tuple[str, ...]) -> Callable:
             args = [f"x{i} + {scale}{deltas}{i}" for i in range(n_states)]
         return f"f(c, {', '.join(args + us)})"
 
-    lines = [f"def step(f, c, x, u, dt):",
+    lines = ["def step(f, c, x, u, dt):",
              f"    {', '.join(xs)}, = x"]
     lines += [f"    u{i} = u[{name!r}]" for i, name in enumerate(inputs)]
     for k, (scale, deltas) in enumerate([("", None), ("0.5 * ", "a"), ("0.5 * ", "b"),

@@ -991,7 +991,7 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
 
     times: list[float] = []
     values: dict[str, list[float]] = {name: [] for name, _ in binding.columns}
-    readers = binding.columns
+    columns = [(read, values[name].append) for name, read in binding.columns]
     pending = list(zip(scenario.actions, binding.writes))
     ramps: list[dict[str, Any]] = []
     fault: Optional[PlcFault] = None
@@ -1009,10 +1009,11 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
             if action.ramp is not None:
                 ramp = dict(action.ramp, start_ns=now, start=float(action.ramp["read"]()))
                 ramps = [r for r in ramps if r["target"] != ramp["target"]] + [ramp]
-        for ramp in ramps:
-            share = min(1.0, (now - ramp["start_ns"]) / ramp["over_ns"])
-            ramp["write"](ramp["start"] + (ramp["to"] - ramp["start"]) * share)
-        ramps = [r for r in ramps if now - r["start_ns"] < r["over_ns"]]
+        if ramps:
+            for ramp in ramps:
+                share = min(1.0, (now - ramp["start_ns"]) / ramp["over_ns"])
+                ramp["write"](ramp["start"] + (ramp["to"] - ramp["start"]) * share)
+            ramps = [r for r in ramps if now - r["start_ns"] < r["over_ns"]]
         try:
             machine.advance(sample)
         except PlcFault as exc:
@@ -1020,8 +1021,9 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
             break
         stamp = now + sample - plant_ns     # the latest plant step of this sample step
         times.append(stamp / 1e9)
-        for name, read in readers:
-            values[name].append(_float(read()))
+        for read, append in columns:
+            value = read()
+            append(value if value.__class__ is float else _float(value))
         for name, task in scan_tasks.items():
             new = task.stats.cycles - seen_cycles[name]
             seen_cycles[name] = task.stats.cycles

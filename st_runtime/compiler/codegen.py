@@ -1976,7 +1976,6 @@ class Generator:
         from ..semantics.constants import const_int
         limit = 255   # STRING(255): what CODESYS's string functions take and return
         lengths = [a.strlen for a in args]
-        known = [n for n in lengths if n is not None]
         # The string arguments (the others are lengths and positions, of no length).
         strings = range(len(args)) if name == "CONCAT" else \
             (0, 1) if name in ("FIND", "INSERT", "REPLACE") else (0,)

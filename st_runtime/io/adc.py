@@ -46,6 +46,9 @@ class AnalogInput(Channel):
         super().__init__(address, signal, type_name)
         raw_type = integer_type(self.where, self.type_name)
         self.scale = LinearScale(self.where, eng_min, eng_max, raw_min, raw_max, raw_type)
+        scale = self.scale
+        self._line = (scale.eng_min, scale.eng_max - scale.eng_min, scale.raw_min,
+                      scale.raw_span, scale.raw_low, scale.raw_high)
         if bits is None:
             self.bits = None
             self.levels = None
@@ -93,18 +96,22 @@ class AnalogInput(Channel):
     def raw_for(self, value: float) -> int:
         """The raw value the converter gives for an engineering value (no filter, no
         noise): scaled, quantised and clamped. NaN raises ValueError."""
-        try:
-            share = self.scale.fraction(float(value))
-        except ValueError as exc:
-            raise ValueError(f"{self.where}: cannot convert: {exc}") from None
-        span = self.scale.raw_span
+        value = float(value)
+        if value != value:
+            # A converter has no reading for NaN; from the plant it is a bug to report.
+            raise ValueError(f"{self.where}: cannot convert: the engineering value is NaN")
+        # The scale's numbers held in one tuple: every A/D converts at every plant step.
+        # Where the value lies on the range, 0..1 (so ±inf saturate):
+        eng_min, eng_span, raw_min, span, low, high = self._line
+        share = (value - eng_min) / eng_span
+        share = 0.0 if share < 0.0 else 1.0 if share > 1.0 else share
         if self.levels is None:
-            raw = self.scale.raw_min + math.floor(share * span + 0.5)
+            raw = raw_min + math.floor(share * span + 0.5)
         else:
             code = math.floor(share * self.levels + 0.5)
             # code * span / levels rounded half up, in exact integer arithmetic.
-            raw = self.scale.raw_min + (2 * code * span + self.levels) // (2 * self.levels)
-        return self.scale.clamp_raw(raw)
+            raw = raw_min + (2 * code * span + self.levels) // (2 * self.levels)
+        return low if raw < low else high if raw > high else raw
 
     def eng_for(self, raw: float) -> float:
         """The engineering value of a raw value (the inverse line, not clamped)."""

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 from ..semantics.types import Elementary
 from .channel import as_finite, as_int
 
@@ -41,15 +39,6 @@ class LinearScale:
     def raw_span(self) -> int:
         """raw_max - raw_min (negative for a reversed raw range)."""
         return self.raw_max - self.raw_min
-
-    def fraction(self, eng: float) -> float:
-        """Where `eng` lies on the engineering range: 0 at eng_min, 1 at eng_max, clamped
-        to [0, 1] (so ±inf saturate). NaN raises ValueError: a converter has no reading
-        for it, and a NaN from the plant is a bug to report, not a value to pass on."""
-        if math.isnan(eng):
-            raise ValueError("the engineering value is NaN")
-        share = (eng - self.eng_min) / (self.eng_max - self.eng_min)
-        return 0.0 if share < 0.0 else 1.0 if share > 1.0 else share
 
     def clamp_raw(self, raw: int) -> int:
         """raw limited to the raw range."""

@@ -194,6 +194,9 @@ class Cpu:
     """The processor all tasks share: its clock, the priority now running, and the due
     time at which the running scan must let a higher-priority task in."""
 
+    # Compiled code reads and writes `t` and reads `due` at every statement boundary.
+    __slots__ = ("scheduler", "t", "due", "running", "nested_ns")
+
     def __init__(self, scheduler: "Scheduler"):
         self.scheduler = scheduler
         self.t = 0                       # virtual time, ns (virtual clock only)
@@ -344,25 +347,28 @@ class Scheduler:
                 pass
 
     def _run_task(self, task: Task) -> None:
+        # Runs for every scan of every task: the clock reads and the clock switch are
+        # written out rather than called.
         cpu = self.cpu
+        realtime = self.realtime
         due = task.next_due
-        start = self.now()
+        start = cpu.clock() if realtime else cpu.t
         host_start = time.perf_counter_ns()
         task.clock.now_ns = int(start)
         cpu.running.append(task)
         cpu.nested_ns.append(0)
         self._update_due(task.priority)
         previous_clock = _clock.ACTIVE
-        _clock.activate(task.clock)
+        _clock.ACTIVE = task.clock
         try:
-            if not self.realtime:
+            if not realtime:
                 cpu.t += self.scan_overhead_ns
             task.scan()
         finally:
             cpu.running.pop()
             nested = cpu.nested_ns.pop()
-            _clock.activate(previous_clock)
-        end = self.now()
+            _clock.ACTIVE = previous_clock
+        end = cpu.clock() if realtime else cpu.t
         exec_ns = int(end - start)
         if cpu.nested_ns:
             cpu.nested_ns[-1] += exec_ns      # the scan this one preempted loses that time
