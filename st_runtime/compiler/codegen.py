@@ -138,6 +138,7 @@ class Code:
     pending: Optional[tuple[int, bool]] = None
     strlen: Optional[int] = None   # the longest a STRING value can be, when known
     nonneg: bool = False           # the integer value is known to be >= 0
+    single: bool = False           # a value a REAL holds exactly: a REAL store keeps it as is
 
 
 @dataclass
@@ -741,7 +742,7 @@ class Generator:
             return _wrap_text(code.text, width, signed)
         if isinstance(t, T.Elementary) and t.category == "real":
             if t.bits == 32:
-                if _is_real(source) and T.strip(source) is T.REAL and code.simple:
+                if code.single or (_is_real(source) and T.strip(source) is T.REAL and code.simple):
                     return code.text
                 if _int_bits(source) is not None and _magnitude(source) > 53:
                     return f"rt__int_to_real({code.text})"   # LINT/ULINT: round once
@@ -1322,11 +1323,12 @@ class Generator:
             # A stored or returned value of an unsigned type is never negative.
             bits = _int_bits(self.program.types.get(id(e), T.VOID))
             code.nonneg = bits is not None and not bits[1]
-        if code.strlen is None and isinstance(e, (A.Name, A.Member, A.Index, A.Deref)):
-            # A stored STRING never exceeds its declared length.
+        if isinstance(e, (A.Name, A.Member, A.Index, A.Deref)):
             t = T.strip(self.program.types.get(id(e), T.VOID))
-            if isinstance(t, T.StringType):
-                code.strlen = t.length
+            if code.strlen is None and isinstance(t, T.StringType):
+                code.strlen = t.length     # a stored STRING never exceeds its length
+            if t is T.REAL:
+                code.single = True         # a stored REAL is single precision
         return code
 
     def _exact(self, code: Code) -> Code:
@@ -1872,15 +1874,19 @@ class Generator:
                     "ATAN2", "EXPT"):
             fn = self.helper(f"sf__{name.lower()}", f"SF.{name.lower()}")
             return Code(f"{fn}({', '.join(texts)})", 0)
+        # A selection among REAL values gives one of them: exact when they all are.
+        chosen = [a for a, _ in (args[1:] if name in ("SEL", "MUX") else args)]
+        single = real and all(a.single or _is_single_literal(a.text) for a in chosen)
         if name == "ABS":
             return self._register(Code(f"b__abs({texts[0]})", bits + 1), t) if not real \
-                else Code(f"b__abs({texts[0]})", 0)
+                else Code(f"b__abs({texts[0]})", 0, single=single)
         if name in ("MAX", "MIN"):
-            return Code(f"b__{name.lower()}({', '.join(texts)})", bits)
+            return Code(f"b__{name.lower()}({', '.join(texts)})", bits, single=single)
         if name == "LIMIT":
-            return Code(f"b__min(b__max({texts[0]}, {texts[1]}), {texts[2]})", bits)
+            return Code(f"b__min(b__max({texts[0]}, {texts[1]}), {texts[2]})", bits,
+                        single=single)
         if name == "SEL":
-            return Code(f"(({texts[1]}, {texts[2]})[{texts[0]}])", bits)
+            return Code(f"(({texts[1]}, {texts[2]})[{texts[0]}])", bits, single=single)
         if name == "MUX":
             site = self.site(c.span, "MUX selector")
             return Code(f"rt__mux({texts[0]}, {site}, {', '.join(texts[1:])})", bits)
@@ -2059,6 +2065,12 @@ def _number_literal(text: str) -> Optional[float]:
     if not _NUMBER.fullmatch(text) or text.count("(") != text.count(")"):
         return None
     return float(text.strip("()"))
+
+
+def _is_single_literal(text: str) -> bool:
+    """Whether `text` is a number literal that a REAL holds exactly (10.0, not 0.1)."""
+    value = _number_literal(text)
+    return value is not None and to_real(value) == value
 
 
 def _wrap_text(text: str, width: int, signed: bool) -> str:
