@@ -6,8 +6,17 @@ anti-windup, every 5th step), run side by side; medians of several repetitions.
 
     python benchmarks/closed_loop.py [--repeat N] [--summary-json PATH]
 
-Prints both wall times, the real-time factor of stplc (virtual seconds per wall second)
-and the ratio stplc / hand-written (targets: >= 1000x real time, ratio <= 3).
+Two stplc projects run:
+- the winder (`programs/winder`): the whole control software, three tasks, HMI, modes
+  and alarms, the production run scenario;
+- the like-for-like one (`benchmarks/closed_loop/`): the hand-written loop's PI regulator
+  in ST, in a 50 ms task, with the plant in a 10 ms interrupt; the difference to the
+  hand-written loop is then the runtime's own cost (task model, I/O image, channels,
+  scenario sampling), not the program's.
+
+For each it prints the build time (parse, check, compile, machine), the run time, the
+real-time factor of the run (virtual seconds per wall second; with the build in brackets)
+and the ratio run / hand-written loop (targets: >= 1000x real time, ratio <= 3).
 """
 
 from __future__ import annotations
@@ -25,21 +34,29 @@ from benchmarks.summary import Row, write_rows  # noqa: E402
 from plant.scurve import SCurve, SCurveLimits  # noqa: E402
 from plant.winder import load_params  # noqa: E402
 
-SCENARIO = ROOT / "programs" / "winder" / "scenarios" / "production_run.toml"
+PROJECTS = {
+    "winder": (ROOT / "programs" / "winder" / "scenarios" / "production_run.toml",
+               ROOT / "programs" / "winder"),
+    "like-for-like": (ROOT / "benchmarks" / "closed_loop" / "scenarios" / "run.toml",
+                      ROOT / "benchmarks" / "closed_loop"),
+}
 DT = 0.01
 N = 5
 
 
-def stplc_run() -> tuple[float, float]:
-    """(wall s, virtual s) of the production run through the scenario runner."""
-    from st_runtime.scenario import run_scenario
+def stplc_run(project: str) -> tuple[float, float, float]:
+    """(build s, run s, virtual s) of a project's scenario through the scenario runner."""
+    from st_runtime.scenario import prepare_scenario, run_bound
 
+    scenario, project_dir = PROJECTS[project]
     started = time.perf_counter()
-    result = run_scenario(SCENARIO, project_dir=ROOT / "programs" / "winder")
-    wall = time.perf_counter() - started
+    prepared = prepare_scenario(scenario, project_dir)
+    built = time.perf_counter()
+    result = run_bound(*prepared)
+    ran = time.perf_counter()
     if not result.passed:
-        raise SystemExit(f"the reference scenario failed: {result.failures[0]}")
-    return wall, result.duration_s
+        raise SystemExit(f"the {project} scenario failed: {result.failures[0]}")
+    return built - started, ran - built, result.duration_s
 
 
 def hand_written(duration_s: float) -> tuple[float, float]:
@@ -96,22 +113,32 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--summary-json", metavar="PATH")
     args = ap.parse_args(argv)
-    stplc_walls, hand_walls, virtual = [], [], 0.0
+    measured: dict[str, list[tuple[float, float]]] = {name: [] for name in PROJECTS}
+    hand_walls, virtual = [], 0.0
     for _ in range(args.repeat):
-        wall, virtual = stplc_run()
-        stplc_walls.append(wall)
+        for name in PROJECTS:
+            build, run, virtual = stplc_run(name)
+            measured[name].append((build, run))
         hand_walls.append(hand_written(virtual)[0])
-        print(f"stplc {wall:6.3f} s   hand-written {hand_walls[-1]:6.3f} s   "
-              f"ratio {wall / hand_walls[-1]:5.2f}", flush=True)
-    wall, hand = statistics.median(stplc_walls), statistics.median(hand_walls)
-    factor = virtual / wall
-    print(f"{virtual:g} s of virtual time: stplc {factor:,.0f}x real time, hand-written "
-          f"{virtual / hand:,.0f}x; ratio stplc/hand-written {wall / hand:.2f} (median of "
-          f"{args.repeat})")
-    write_rows(args.summary_json, [
-        Row("closed loop", "real-time factor (winder production run)", factor, "x", ">= 1000"),
-        Row("closed loop", "stplc / hand-written loop", wall / hand, "ratio", "<= 3"),
-    ])
+        print("   ".join(f"{name}: build {b:5.3f} s run {r:5.3f} s"
+                         for name, [*_, (b, r)] in measured.items())
+              + f"   hand-written {hand_walls[-1]:5.3f} s", flush=True)
+    hand = statistics.median(hand_walls)
+    print(f"{virtual:g} s of virtual time; hand-written loop {hand:.3f} s "
+          f"({virtual / hand:,.0f}x real time); medians of {args.repeat}:")
+    rows = []
+    for name, pairs in measured.items():
+        build = statistics.median(b for b, _ in pairs)
+        run = statistics.median(r for _, r in pairs)
+        print(f"  {name:14s} build {build:5.3f} s, run {run:5.3f} s: {virtual / run:,.0f}x real "
+              f"time ({virtual / (build + run):,.0f}x with the build), run / hand-written "
+              f"{run / hand:.2f}")
+        label = "winder production run" if name == "winder" else "like-for-like PI project"
+        rows += [Row("closed loop", f"real-time factor ({label})", virtual / run, "x",
+                     ">= 1000", f"{virtual / (build + run):,.0f}x with the build"),
+                 Row("closed loop", f"{label} / hand-written loop", run / hand, "ratio", "<= 3",
+                     f"build {build:.2f} s besides")]
+    write_rows(args.summary_json, rows)
     return 0
 
 

@@ -96,7 +96,8 @@ class Machine:
         self.plant_inputs = {name: 0.0 for name in coupling.plant.inputs}
         self.plant_inputs.update(coupling.constant_inputs)
         self.plant_values = coupling.plant.output(self.integrator.x, self.plant_inputs)
-        self._publish(0.0)
+        self._publish(0.0, self.plant_values)
+        self._one_step = self._plant_stepper()
         self.sample_period_ns = task.interval_ns
         scan = task.scan
 
@@ -125,25 +126,39 @@ class Machine:
     def plant_step(self, now_ns: int) -> None:
         """Advance the plant to `now_ns` (whole task periods, inputs held), then sample it
         into the input image and the trace."""
-        coupling = self.coupling
-        field = self.program.image.field
         if self._last_ns is not None:
-            steps = max(0, round((now_ns - self._last_ns) / self.dt_ns))
-            for _ in range(steps):
-                for channel in coupling.outputs:
-                    self.plant_inputs.update(channel.update(field))
-                for source in coupling.sources:
-                    self.plant_inputs.update(source.update(field, self.dt_ns / 1e9))
-                self.integrator.step(self.plant_inputs)
-                self.plant_values = coupling.plant.output(self.integrator.x, self.plant_inputs)
-                self._publish(self.dt_ns / 1e9)
+            steps = round((now_ns - self._last_ns) / self.dt_ns)
+            if steps == 1:
+                self._one_step()
+            else:
+                for _ in range(max(0, steps)):
+                    self._one_step()
         self._last_ns = now_ns
         if self.trace is not None:
             self.trace.sample(now_ns)
 
-    def _publish(self, dt: float) -> None:
+    def _plant_stepper(self) -> Callable[[], None]:
+        """One plant step: the outputs and sources give the held inputs, the integrator
+        steps, the input channels follow and sample. A function made once with all it
+        touches in locals: it runs at every interrupt."""
+        coupling, field = self.coupling, self.program.image.field
+        outputs, sources = coupling.outputs, coupling.sources
+        step, output = self.integrator.step, coupling.plant.output
+        inputs, dt = self.plant_inputs, self.dt_ns / 1e9
+
+        def one_step() -> None:
+            for channel in outputs:
+                inputs.update(channel.update(field))
+            for source in sources:
+                inputs.update(source.update(field, dt))
+            values = self.plant_values = output(step(inputs), inputs)
+            self._publish(dt, values)
+
+        return one_step
+
+    def _publish(self, dt: float, values: dict[str, float]) -> None:
         field = self.program.image.field
-        values = {**self.plant_values, **self.plant_inputs}
+        values = {**values, **self.plant_inputs}
         for channel in self.coupling.inputs:
             channel.plant_step(values, dt)
             channel.sample(field)

@@ -21,7 +21,7 @@ import gc
 import math
 import threading
 import time
-from collections import deque
+from collections import Counter, deque
 from dataclasses import dataclass, field
 from typing import Any, Callable, Optional
 
@@ -42,40 +42,98 @@ class _Spread:
 
     Buckets: a duration below 256 ns has one of its own; a longer one goes with those
     that share its bit length and its top 8 bits, a bucket 1/128..1/255 of its values
-    wide. Bit operations rather than a logarithm: every scan of every task adds three
-    durations."""
+    wide.
+
+    Speed: every scan of every task adds three durations, so `add` only appends to a
+    list, and the statistics take in what was added when they are read or when FOLD
+    values have piled up: then equal durations (most, in virtual time) are bucketed
+    once, and min, max and sum run over the batch in C."""
 
     KEEP = 10_000
+    FOLD = 4096
 
     def __init__(self, keep: int = KEEP) -> None:
-        self.count = 0
-        self.total = 0
-        self.low: Optional[int] = None
-        self.high: Optional[int] = None
-        self.last: Optional[int] = None
-        self.recent: Optional[deque[int]] = deque(maxlen=keep) if keep else None
-        self.buckets: dict[int, int] = {}
+        self._count = 0
+        self._total = 0
+        self._low: Optional[int] = None
+        self._high: Optional[int] = None
+        self._last: Optional[int] = None
+        self._recent: Optional[deque[int]] = deque(maxlen=keep) if keep else None
+        self._buckets: dict[int, int] = {}
+        self._pending: list[int] = []
 
     def add(self, value: int) -> None:
         """Add one duration (ns, an int)."""
-        self.count += 1
-        self.total += value
-        self.last = value
-        if self.low is None:
-            self.low = self.high = value
-        elif value < self.low:
-            self.low = value
-        elif value > self.high:
-            self.high = value
-        if self.recent is not None:
-            self.recent.append(value)
-        if value < 256:
-            key = value if value >= 0 else -1
-        else:
-            shift = value.bit_length() - 8
-            key = (shift << 8) | (value >> shift)
-        buckets = self.buckets
-        buckets[key] = buckets.get(key, 0) + 1
+        pending = self._pending
+        pending.append(value)
+        if len(pending) >= self.FOLD:
+            self._fold()
+
+    def _fold(self) -> None:
+        values = self._pending
+        if not values:
+            return
+        self._count += len(values)
+        self._total += sum(values)
+        low, high = min(values), max(values)
+        if self._low is None or low < self._low:
+            self._low = low
+        if self._high is None or high > self._high:
+            self._high = high
+        if self._recent is not None:
+            self._recent.extend(values)
+        buckets = self._buckets
+        for value, times in Counter(values).items():
+            if value < 256:
+                key = value if value >= 0 else -1
+            else:
+                shift = value.bit_length() - 8
+                key = (shift << 8) | (value >> shift)
+            buckets[key] = buckets.get(key, 0) + times
+        self._last = values[-1]
+        values.clear()
+
+    @property
+    def count(self) -> int:
+        """How many durations were added."""
+        return self._count + len(self._pending)
+
+    @property
+    def total(self) -> int:
+        """Their sum (ns)."""
+        self._fold()
+        return self._total
+
+    @property
+    def low(self) -> Optional[int]:
+        """The shortest (None before the first)."""
+        self._fold()
+        return self._low
+
+    @property
+    def high(self) -> Optional[int]:
+        """The longest (None before the first)."""
+        self._fold()
+        return self._high
+
+    @property
+    def last(self) -> Optional[int]:
+        """The latest (None before the first)."""
+        if self._pending:
+            return self._pending[-1]
+        return self._last if self._count else None
+
+    @property
+    def recent(self) -> deque[int]:
+        """The latest `keep` durations, oldest first."""
+        self._fold()
+        return self._recent if self._recent is not None else deque(maxlen=0)
+
+    @property
+    def buckets(self) -> dict[int, int]:
+        """The histogram: bucket key -> count."""
+        self._fold()
+        return self._buckets
 
     @staticmethod
     def _upper_edge(key: int) -> int:
@@ -90,8 +148,9 @@ class _Spread:
             return None
         rank = math.ceil(0.99 * self.count)
         seen = 0
-        for key in sorted(self.buckets):
-            seen += self.buckets[key]
+        buckets = self.buckets
+        for key in sorted(buckets):
+            seen += buckets[key]
             if seen >= rank:
                 return min(self._upper_edge(key), self.high)
         return self.high
@@ -279,27 +338,33 @@ class Scheduler:
             if self.want_fifo and not self.fifo:
                 self.fifo = _try_fifo()
         try:
-            tasks, events = self.tasks, self._event_tasks
+            tasks, events, cpu = self.tasks, self._event_tasks, self.cpu
+            paced = self.realtime or bool(self.speed)
             while True:
-                now = self.now()
+                now = cpu.clock() if self.realtime else cpu.t
                 if now >= end:
                     break
                 if events:
                     self._poll_events(now)
+                upcoming = INFINITY
                 for task in tasks:            # by priority: the first due one runs
                     if task.next_due <= now:
                         break
+                    if task.next_due < upcoming:
+                        upcoming = task.next_due
                 else:
                     task = None
                 if task is not None:
                     self._run_task(task)
                     continue
-                upcoming = min((t.next_due for t in tasks), default=INFINITY)
                 if upcoming >= end:
-                    if self.realtime or self.speed:
+                    if paced:
                         self._idle_until(end)      # a paced run lasts its whole duration
                     break
-                self._idle_until(upcoming)
+                if paced:
+                    self._idle_until(upcoming)
+                else:
+                    cpu.t = upcoming               # virtual time jumps over idle time
         finally:
             if self.realtime and gc_was_enabled:
                 gc.enable()
