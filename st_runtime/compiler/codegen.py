@@ -157,6 +157,9 @@ class Scope:
     boxed: set[int] = field(default_factory=set)   # locals kept in a cell (they are referenced)
     ranges: dict[int, tuple[int, int]] = field(default_factory=dict)   # FOR counters' bounds
     aliases: dict[int, str] = field(default_factory=dict)   # instance variables held in locals
+    # FB instances looked up into a temporary for a call, by the lookup's text: later
+    # reads of their outputs use the temporary (see Generator._remember_instance)
+    instance_temps: dict[str, tuple[str, list[VarSymbol]]] = field(default_factory=dict)
 
     def temp(self) -> str:
         """A fresh Python local name."""
@@ -771,6 +774,17 @@ class Generator:
 
     def _statements(self, stmts: tuple, scope: Scope, indent: int, allow_empty: bool = True,
                     tail: Optional[str] = None, accounted_all: bool = False) -> None:
+        outer_temps = dict(scope.instance_temps)
+        try:
+            self._statement_list(stmts, scope, indent, allow_empty, tail, accounted_all)
+        finally:
+            # A lookup made in this block does not hold after it (the block may not have
+            # run); one it invalidated stays invalid.
+            scope.instance_temps = {text: entry for text, entry in outer_temps.items()
+                                    if text in scope.instance_temps}
+
+    def _statement_list(self, stmts: tuple, scope: Scope, indent: int, allow_empty: bool,
+                        tail: Optional[str], accounted_all: bool) -> None:
         before = len(self.lines)
         # Statements whose cost an earlier line already added (all of them when the
         # enclosing loop accounted its whole run in advance).
@@ -794,6 +808,11 @@ class Generator:
             self.emit(indent, "pass")
 
     def _statement(self, s: A.Stmt, scope: Scope, indent: int, accounted: bool = False) -> None:
+        if scope.instance_temps:
+            scope.instance_temps = {
+                text: entry for text, entry in scope.instance_temps.items()
+                if not any(self._writes((s,), sym) or self._stores_into((s,), sym)
+                           for sym in entry[1])}
         saved = self._span, scope.indent
         self._span = s.span
         scope.indent = indent
@@ -1188,6 +1207,24 @@ class Generator:
             self._private_programs[self._pou_name] = known
         return known
 
+    def _remember_instance(self, callee: A.Expr, text: str, temp: str, scope: Scope) -> None:
+        """After `temp = text` for an FB call: reads of the instance's outputs further on
+        in the block (`Stations[K].State` after `Stations[K](...)`) may use `temp` while
+        nothing assigns the variables of `text`. Only for a lookup through Python locals
+        (held variables, FOR counters, temporaries): no other code can change those."""
+        names: list[VarSymbol] = []
+        for node in _walk(callee):
+            if isinstance(node, (A.Call, A.Deref, A.This, A.Super)):
+                return
+            if isinstance(node, A.Name):
+                sym = self.program.symbol_of(node)
+                if not isinstance(sym, VarSymbol) or _by_reference(sym) or \
+                        not (id(sym) in scope.aliases or id(sym) in scope.locals) or \
+                        id(sym) in scope.boxed:
+                    return
+                names.append(sym)
+        scope.instance_temps[text] = (temp, names)
+
     def _release_held(self, held: list[tuple[VarSymbol, str]], scope: Scope, indent: int) -> None:
         """Close what `_hold_in_locals` opened: store the changed locals back."""
         if held:
@@ -1463,6 +1500,9 @@ class Generator:
             value = enum.values[key][1]
             return Code(repr(value), abs(value).bit_length(), True)
         base = self.expr(e.base, scope)
+        looked_up = scope.instance_temps.get(base.text)
+        if looked_up is not None:
+            base = Code(looked_up[0], base.bits, True)
         if isinstance(sym, PropertySymbol):
             return Code(f"{base.text}.get__{sym.name}()", _magnitude(t))
         if isinstance(sym, (VarSymbol, T.Member)):
@@ -1748,6 +1788,7 @@ class Generator:
                 # Look the instance up once for all its inputs, the call and its outputs.
                 name = scope.temp()
                 self.emit(indent, f"{name} = {inst}")
+                self._remember_instance(c.callee, inst, name, scope)
                 inst = name
         if isinstance(c.callee, A.Deref) and isinstance(c.callee.base, A.Super):
             base_cls = self.pou_class_ref(pou)
