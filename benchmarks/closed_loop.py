@@ -14,9 +14,11 @@ Two stplc projects run:
   hand-written loop is then the runtime's own cost (task model, I/O image, channels,
   scenario sampling), not the program's.
 
-For each it prints the build time (parse, check, compile, machine), the run time, the
-real-time factor of the run (virtual seconds per wall second; with the build in brackets)
-and the ratio run / hand-written loop (targets: >= 1000x real time, ratio <= 3).
+For each it prints the build time (parse, check, compile, machine; the first build of
+the process, with the imports it triggers: later builds find the program cached), the
+run time (median), the real-time factor of the run (virtual seconds per wall second,
+and with the build) and the ratio run / hand-written loop (targets: >= 1000x real time,
+ratio <= 3).
 """
 
 from __future__ import annotations
@@ -128,7 +130,7 @@ def main(argv: list[str] | None = None) -> int:
           f"({virtual / hand:,.0f}x real time); medians of {args.repeat}:")
     rows = []
     for name, pairs in measured.items():
-        build = statistics.median(b for b, _ in pairs)
+        build = pairs[0][0]   # the first: later builds find the parsed files cached
         run = statistics.median(r for _, r in pairs)
         print(f"  {name:14s} build {build:5.3f} s, run {run:5.3f} s: {virtual / run:,.0f}x real "
               f"time ({virtual / (build + run):,.0f}x with the build), run / hand-written "

@@ -53,15 +53,30 @@ class SpeedReference:
         self.target = target
         self.estop_address = estop_address
         self.estop_when = estop_when
+        self._field: Any = None
+        self._run: Any = None
+        self._estop: Any = None
 
     def update(self, field: Any, dt: float) -> dict[str, float]:
         """Read the commands, advance the S-curve by `dt`, return the reference."""
-        run = bool(field.read_address(self.run_address))
-        estop = self.estop_address is not None and \
-            bool(field.read_address(self.estop_address)) == self.estop_when
+        return {self.signal: self.value(field, dt)}
+
+    def drive(self, field: Any, dt: float, inputs: dict[str, float]) -> None:
+        """`update` into the plant's inputs (what the machine calls at every step)."""
+        inputs[self.signal] = self.value(field, dt)
+
+    def value(self, field: Any, dt: float) -> float:
+        """Read the commands, advance the S-curve by `dt`; the new reference."""
+        if field is not self._field:     # the addresses are checked once per field image
+            self._run = field.address_getter(self.run_address)
+            self._estop = None if self.estop_address is None else \
+                field.address_getter(self.estop_address)
+            self._field = field
+        run = bool(self._run())
+        estop = self._estop is not None and bool(self._estop()) == self.estop_when
         target = self.target if isinstance(self.target, float) else self.target.read(field)
         self.scurve.command(run, target, estop)
-        return {self.signal: self.scurve.step(dt)}
+        return self.scurve.step(dt)
 
 
 class Machine:
@@ -73,7 +88,8 @@ class Machine:
         self.trace: Optional[TraceRecorder] = None
         self.integrator: Optional[Integrator] = None
         self.plant_inputs: dict[str, float] = {}
-        self.plant_values: dict[str, float] = {}
+        self._values: dict[str, float] = {}
+        self._values_at = -1    # the integrator's step count `_values` was computed at
         self._last_ns: Optional[int] = None
         self.sample_period_ns = program.interval_ns
         if coupling is not None:
@@ -95,8 +111,9 @@ class Machine:
         self.integrator = Integrator(coupling.plant, dt, coupling.substeps)
         self.plant_inputs = {name: 0.0 for name in coupling.plant.inputs}
         self.plant_inputs.update(coupling.constant_inputs)
-        self.plant_values = coupling.plant.output(self.integrator.x, self.plant_inputs)
-        self._publish(0.0, self.plant_values)
+        self._feeds = [(channel, self._signal_reader(channel.signal, channel.value_of))
+                       for channel in coupling.inputs]
+        self._publish(0.0)
         self._one_step = self._plant_stepper()
         self.sample_period_ns = task.interval_ns
         scan = task.scan
@@ -137,30 +154,61 @@ class Machine:
         if self.trace is not None:
             self.trace.sample(now_ns)
 
+    @property
+    def plant_values(self) -> dict[str, float]:
+        """The plant's output signals (`Plant.output`) at the present state, computed
+        when first asked after a step: the channels read states and inputs directly, so
+        a step that nobody reads the derived outputs of does not compute them."""
+        integrator = self.integrator
+        if integrator is not None and self._values_at != integrator.steps:
+            self._values = self.coupling.plant.output(integrator.x, self.plant_inputs)
+            self._values_at = integrator.steps
+        return self._values
+
+    @plant_values.setter
+    def plant_values(self, values: dict[str, float]) -> None:
+        self._values = values
+        self._values_at = self.integrator.steps if self.integrator is not None else -1
+
+    def _signal_reader(self, signal: str, missing: Optional[Callable[[dict], Any]] = None
+                       ) -> Callable[[], Any]:
+        """A function reading plant signal `signal` at each step: a plant input, a state
+        or a derived output (computed then), inputs first. A name the plant lacks reads
+        through `missing(signals)` (a channel's value_of, which says what it misses)."""
+        plant = self.coupling.plant
+        if signal in self.plant_inputs:
+            inputs = self.plant_inputs
+            return lambda: inputs[signal]
+        if signal in plant.states:
+            index = list(plant.states).index(signal)
+            return lambda: self.integrator.x[index]
+        if missing is None or signal in self.plant_values:
+            return lambda: self.plant_values[signal]
+        return lambda: missing({**self.plant_values, **self.plant_inputs})
+
     def _plant_stepper(self) -> Callable[[], None]:
         """One plant step: the outputs and sources give the held inputs, the integrator
         steps, the input channels follow and sample. A function made once with all it
         touches in locals: it runs at every interrupt."""
         coupling, field = self.coupling, self.program.image.field
-        outputs, sources = coupling.outputs, coupling.sources
-        step, output = self.integrator.step, coupling.plant.output
-        inputs, dt = self.plant_inputs, self.dt_ns / 1e9
+        outputs, sources, publish = coupling.outputs, coupling.sources, self._publish
+        step, inputs, dt = self.integrator.step, self.plant_inputs, self.dt_ns / 1e9
 
         def one_step() -> None:
             for channel in outputs:
-                inputs.update(channel.update(field))
+                channel.drive(field, inputs)
             for source in sources:
-                inputs.update(source.update(field, dt))
-            values = self.plant_values = output(step(inputs), inputs)
-            self._publish(dt, values)
+                source.drive(field, dt, inputs)
+            step(inputs)
+            publish(dt)
 
         return one_step
 
-    def _publish(self, dt: float, values: dict[str, float]) -> None:
+    def _publish(self, dt: float) -> None:
+        """The input channels follow the plant through a step of `dt` and sample it."""
         field = self.program.image.field
-        values = {**values, **self.plant_inputs}
-        for channel in self.coupling.inputs:
-            channel.plant_step(values, dt)
+        for channel, feed in self._feeds:
+            channel.plant_step(feed(), dt)
             channel.sample(field)
 
     # ---------------------------------------------------------------- trace
@@ -206,7 +254,7 @@ class Machine:
             if self.coupling is None or signal not in known:
                 raise TraceError(f"trace column '{name}': the plant has no signal '{signal}' "
                                  f"(signals: {', '.join(sorted(known)) or 'none, no plant'})")
-            return lambda: self.plant_inputs.get(signal, self.plant_values.get(signal))
+            return self._signal_reader(signal)
         if name.startswith("eng.%"):
             # A channel's value in engineering units: what an A/D sampled (quantised,
             # noisy, filtered) or what a D/A holds.

@@ -32,3 +32,19 @@ def test_the_runner_prints_the_summary_table():
     assert done.returncode == 0, done.stderr
     summary = done.stdout.split("=== summary")[1]
     assert "batch" in summary and "speed-up, 200 operating points together" in summary
+
+
+def test_the_closed_loop_runs_both_projects_beside_the_hand_written_loop(tmp_path):
+    """The closed-loop benchmark's like-for-like project (benchmarks/closed_loop) passes
+    its scenario, and the script reports both projects' real-time factor and ratio."""
+    summary = tmp_path / "closed.json"
+    done = subprocess.run([sys.executable, "benchmarks/closed_loop.py", "--repeat", "1",
+                           "--summary-json", str(summary)],
+                          cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stdout + done.stderr
+    metrics = [row.metric for row in read_rows(str(summary))]
+    assert metrics == ["real-time factor (winder production run)",
+                       "winder production run / hand-written loop",
+                       "real-time factor (like-for-like PI project)",
+                       "like-for-like PI project / hand-written loop"]
+    assert all(row.value > 0 for row in read_rows(str(summary)))

@@ -148,6 +148,20 @@ def test_values_that_do_not_fit(image, text, type_name, value):
         image.write_typed(loc(text), type_name, value)
 
 
+@pytest.mark.parametrize("text, type_name, value, error", [
+    ("%IW0", "INT", 40000, ValueError), ("%IW0", "UINT", -1, ValueError),
+    ("%IW0", None, 65536, ValueError), ("%IW0", "INT", 1.5, TypeError),
+    ("%IX0.0", "BOOL", 2, ValueError)])
+def test_set_input_refuses_what_does_not_fit_and_stores_nothing(image, text, type_name,
+                                                                value, error):
+    """The cached struct setter of set_input (a channel's, at every plant step) refuses
+    what the codec refuses, with its message, and leaves the input as it was."""
+    image.field.set_input(text, 1 if type_name != "BOOL" else True, type_name)
+    with pytest.raises(error, match=text):
+        image.field.set_input(text, value, type_name)
+    assert image.field.read_address(text, type_name) in (1, True)
+
+
 def test_integer_type_rejects_a_float(image):
     with pytest.raises(TypeError, match="INT takes an int"):
         image.write_typed(loc("%MW0"), "INT", 1.5)
@@ -330,6 +344,53 @@ def test_load_inputs_and_store_outputs(image):
     assert image.field.get_output("%QW2", "INT") == -5
     assert image.read_typed(loc("%MD0"), "DINT") == 8
     assert image.read_typed(loc("%IW2"), "INT") == -300
+
+
+SCAN_IO_BINDINGS = [("b0", "%IX1.0", "BOOL", True), ("b7", "%IX1.7", "BOOL", True),
+                    ("i8", "%IB2", "SINT", -5), ("u8", "%IB3", "USINT", 250),
+                    ("i16", "%IW4", "INT", -300), ("w16", "%IW6", "WORD", 65535),
+                    ("i32", "%ID8", "DINT", -70000), ("u32", "%ID12", "UDINT", 4000000000),
+                    ("r32", "%ID16", "REAL", 0.1), ("i64", "%IL20", "LINT", -(1 << 40)),
+                    ("r64", "%IL28", "LREAL", 0.1), ("ch", "%IB36", "CHAR", "A"),
+                    ("q0", "%QX0.0", "BOOL", True), ("q5", "%QX0.5", "BOOL", True),
+                    ("qi", "%QW2", "INT", -2), ("qu", "%QD4", "UDINT", 123456),
+                    ("qr", "%QD8", "REAL", 2.5), ("ql", "%QL12", "LREAL", -1.5e300),
+                    ("qc", "%QB20", "CHAR", "z"), ("m", "%MW0", "INT", 77)]
+
+
+@pytest.mark.parametrize("forced", [False, True])
+def test_scan_io_does_what_begin_and_end_scan_do(forced):
+    """The per-task scan functions (struct at each offset) give the variables and the
+    image bytes the general path gives, for every kind of value, forces included."""
+    results = []
+    for fast in (False, True):
+        image = ProcessImage(64, 64, 64)
+        prog = type("Prog", (), {})()
+        bindings = [Binding(prog, name, loc(text), type_name)
+                    for name, text, type_name, _ in SCAN_IO_BINDINGS]
+        for name, text, type_name, value in SCAN_IO_BINDINGS:
+            setattr(prog, name, False if type_name == "BOOL" else "?" if type_name == "CHAR" else 0)
+            if text.startswith("%I"):
+                image.field.set_input(text, value, type_name)
+            elif text.startswith("%M"):
+                image.field.write_address(text, value, type_name)
+        if forced:
+            image.force("%IW4", 9, "INT")
+            image.force("%QX0.5", False)
+        begin, end = image.scan_io(bindings) if fast else \
+            (lambda: image.begin_scan(bindings), lambda: image.end_scan(bindings))
+        begin()
+        loaded = {name: getattr(prog, name) for name, *_ in SCAN_IO_BINDINGS}
+        for name, text, type_name, value in SCAN_IO_BINDINGS:
+            if not text.startswith("%I"):
+                setattr(prog, name, to_real(value) if type_name == "REAL" else value)
+        end()
+        results.append((loaded, bytes(image.field._areas["Q"].data),
+                        bytes(image._areas["M"].data)))
+    assert results[0] == results[1]
+    loaded = results[1][0]
+    assert loaded["b7"] is True and loaded["i16"] == (9 if forced else -300)
+    assert loaded["r32"] == to_real(0.1) and loaded["r64"] == 0.1 and loaded["ch"] == "A"
 
 
 def test_end_scan_stores_then_flushes(image):

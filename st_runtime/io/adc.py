@@ -119,12 +119,9 @@ class AnalogInput(Channel):
 
     def plant_step(self, values: PlantValues, dt: float) -> None:
         """Advance the input filter by one plant step of dt seconds."""
-        try:
-            value = values[self.signal]
-        except (KeyError, TypeError):
-            value = None
-        if value.__class__ is not float:
-            value = self.value_of(values)     # a bare number, an int, or a missing signal
+        # The machine passes the bare float; a mapping, an int or a missing signal take
+        # the general path.
+        value = values if values.__class__ is float else self.value_of(values)
         if dt != self._dt_checked:
             dt = self._dt_checked = check_dt(self.where, dt)
         if self.value is None or self.filter_tau == 0.0:

@@ -13,7 +13,8 @@ machine keeps a list of channels and drives them all the same way:
   value into the field image, where it stays until the next sample (the discrete-time
   sampler). Output channels ignore it.
 - `update(field) -> dict` at every plant step, before the plant step: the plant inputs
-  the output channels drive, {signal: value}. Input channels return {}.
+  the output channels drive, {signal: value}. Input channels return {}. The machine
+  calls it through `drive(field, inputs)`, which stores them into the plant's inputs.
 
 All changes therefore happen at plant steps, as DESIGN.md asks. `direction` is 'in' or
 'out'; an input must be at an %I address, an output at a %Q address (never %M).
@@ -65,6 +66,11 @@ class Channel:
     def update(self, field: FieldImage) -> dict[str, float]:
         """The plant inputs this channel drives now, {signal: value} (outputs only)."""
         return {}
+
+    def drive(self, field: FieldImage, inputs: dict[str, float]) -> None:
+        """Put the plant inputs of `update` into `inputs` (what the machine calls at
+        every plant step; a channel may do it without building the dict)."""
+        inputs.update(self.update(field))
 
     def check(self, field: FieldImage) -> None:
         """Raise ValueError, naming the channel, if its address is outside the image."""

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Optional
+from typing import Any, Optional
 
 from ..runtime.image import FieldImage
 from .channel import Channel, integer_type
@@ -32,6 +32,8 @@ class AnalogOutput(Channel):
         self.clamp = bool(clamp)
         self.raw: Optional[int] = None
         self.value: Optional[float] = None
+        self._field: Optional[FieldImage] = None
+        self._get: Any = None
 
     def eng_for(self, raw: float) -> float:
         """The output for a raw value: the line, saturated at the range ends if `clamp`."""
@@ -41,7 +43,9 @@ class AnalogOutput(Channel):
 
     def read(self, field: FieldImage) -> float:
         """The value held at the output now, in engineering units."""
-        raw = field.get_output(self.address, self.type_name)
+        if field is not self._field:     # the address is checked once per field image
+            self._get, self._field = field.output_getter(self.address, self.type_name), field
+        raw = self._get()
         if raw != self.raw:
             self.raw = raw
             self.value = self.eng_for(raw)
@@ -50,3 +54,7 @@ class AnalogOutput(Channel):
     def update(self, field: FieldImage) -> dict[str, float]:
         """{signal: value held}: the plant input for the coming plant step."""
         return {self.signal: self.read(field)}
+
+    def drive(self, field: FieldImage, inputs: dict[str, float]) -> None:
+        """The value held, into the plant's inputs."""
+        inputs[self.signal] = self.read(field)

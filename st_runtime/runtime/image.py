@@ -316,10 +316,15 @@ class ImageSide:
 
     def read_address(self, text: str, type_name: Optional[str] = None) -> Any:
         """Read an address given as text ('%IW2'); raw unless a type name is given."""
+        return self.address_getter(text, type_name)()
+
+    def address_getter(self, text: str, type_name: Optional[str] = None) -> Callable[[], Any]:
+        """The function `read_address(text, type_name)` reads with, the address checked
+        (for what reads the same address at every plant step)."""
         get = self._getters.get((text, type_name))
         if get is None:
             get = self._getters[(text, type_name)] = self.getter(_text_slot(text, type_name))
-        return get()
+        return get
 
     def getter(self, slot: _Slot) -> Callable[[], Any]:
         """A function reading the value at `slot`, with the address checked once (the
@@ -374,12 +379,17 @@ class FieldImage(ImageSide):
     def get_output(self, address_text: str, type_name: Optional[str] = None) -> Any:
         """Read an output as last flushed by a task: raw unsigned (bool for a bit) when
         type_name is None, else decoded: `get_output('%QW0', 'INT')`."""
+        return self.output_getter(address_text, type_name)()
+
+    def output_getter(self, address_text: str, type_name: Optional[str] = None) -> Callable[[], Any]:
+        """The function `get_output(address_text, type_name)` reads with (for a channel
+        that reads its output at every plant step)."""
         get = self._output_getters.get((address_text, type_name))
         if get is None:
             slot = _text_slot(address_text, type_name)
             self._require_area(slot, "Q", "get_output")
             get = self._output_getters[(address_text, type_name)] = self.getter(slot)
-        return get()
+        return get
 
     def _setter(self, slot: _Slot) -> Callable[[Any], None]:
         """A function storing a value at `slot`, with the address checked once. The A/D
@@ -392,15 +402,16 @@ class FieldImage(ImageSide):
         if packer is None:
             return lambda value: area.write(slot, codec.encode(value, text))
         pack_into = packer.pack_into
+        bits = SIZE_BITS[slot.size]
+        low, high = (-(1 << (bits - 1)), (1 << (bits - 1)) - 1) if codec.kind == "signed" \
+            else (0, (1 << bits) - 1)
 
         def put(value: Any) -> None:
-            if value.__class__ is int:
-                try:
-                    pack_into(data, offset, value)
-                    return
-                except struct.error:
-                    pass
-            area.write(slot, codec.encode(value, text))
+            # Checked first: a struct that refuses a value has already zeroed its bytes.
+            if value.__class__ is int and low <= value <= high:
+                pack_into(data, offset, value)
+            else:
+                area.write(slot, codec.encode(value, text))
 
         return put
 
@@ -553,8 +564,8 @@ def _loader(binding: "Binding", slot: _Slot, data: bytearray, codec: Optional[st
 def _storer(binding: "Binding", slot: _Slot, data: bytearray, codec: Optional[struct.Struct],
             side: ImageSide) -> Callable[[], None]:
     """A function copying the bound variable into the image at `slot`. The program's
-    variables always hold values of their type, so a struct that refuses one (an engine
-    bug) raises struct.error rather than storing something else."""
+    variables always hold values of their type, so the value is not checked: one that
+    does not fit (an engine bug) raises struct.error, its bytes zeroed."""
     instance, attribute, offset = binding.instance, binding.attribute, slot.offset
     if codec is not None:
         pack_into = codec.pack_into
