@@ -310,6 +310,17 @@ class Machine:
             cycles = -(-duration_ns // self.program.interval_ns)
             self.program.run(cycles, after_scan=self._after_plain_scan)
 
+    def advancer(self) -> Callable[[int], None]:
+        """`advance` for a caller that runs many short slices inside its own
+        `with program.watchdog` (a scenario's sample steps): the scheduler's run itself
+        in virtual time, without the layers that check the mode and arm the watchdog at
+        every call."""
+        scheduler = self.program.scheduler
+        if self.program.timing is not None and scheduler is not None and \
+                not scheduler.realtime and not scheduler.speed:
+            return scheduler.run
+        return self.advance
+
     def close(self) -> None:
         """Flush and close the trace (safe to call twice)."""
         if self.trace is not None:

@@ -554,6 +554,7 @@ class _Binding:
         self.fail = fail
         self.writes: list[list[Callable[[float], None]]] = []   # per action, in order
         self.forced: dict[str, Callable[[], None]] = {}
+        self.forces = False     # whether some action may force an address
         self.channel_faults: dict[str, dict[str, Any]] = {}   # address → delay, lost
         for action in scenario.actions:
             self.writes.append(self._action(action))
@@ -656,6 +657,7 @@ class _Binding:
         raw, type_name = self._address_value(address, size, value, where, "force")
         writer = self._address_writer(address, area, type_name)
         key = address.upper()
+        self.forces = True
 
         def force() -> None:
             self.forced[key] = lambda: writer(raw)
@@ -829,6 +831,7 @@ class _Binding:
             writer = self._address_writer(target, area, type_name)
             field_side = self.program.image.field
             key = target.upper()
+            self.forces = True
 
             def write(v: float) -> None:
                 raw = int(round(v))
@@ -982,7 +985,9 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
         for write in forced.values():
             write()
 
-    machine.plant_step = forcing_plant_step     # looked up on the machine at each interrupt
+    if binding.forces:
+        machine.plant_step = forcing_plant_step  # looked up on the machine at each interrupt
+    advance = machine.advancer()
 
     scan_tasks = {e.task.upper(): binding._task(e.task)
                   for e in scenario.expectations if e.kind == "max_scan_time"}
@@ -1015,7 +1020,7 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
                 ramp["write"](ramp["start"] + (ramp["to"] - ramp["start"]) * share)
             ramps = [r for r in ramps if now - r["start_ns"] < r["over_ns"]]
         try:
-            machine.advance(sample)
+            advance(sample)
         except PlcFault as exc:
             fault, fault_ns = exc, now
             break

@@ -29,6 +29,7 @@ from . import clock as _clock
 from .faults import WatchdogFault
 
 INFINITY = math.inf
+_perf_counter_ns = time.perf_counter_ns
 REANCHOR_AFTER_NS = 100_000_000
 """A paced run that starts this long (wall) after the previous one ended sets its time
 base anew: the gap was a pause, not lateness to catch up on."""
@@ -191,9 +192,13 @@ class TaskStats:
         tasks that preempted it; default: all of exec)."""
         own_ns = exec_ns if own_ns is None else own_ns
         self.cycles += 1
-        self.exec.add(exec_ns)
-        self.host.add(host_ns)
-        self.own.add(own_ns)
+        # _Spread.add three times over, without the calls: this runs at every scan.
+        self.exec._pending.append(exec_ns)
+        self.host._pending.append(host_ns)
+        self.own._pending.append(own_ns)
+        if not self.cycles % _Spread.FOLD:
+            for spread in (self.exec, self.host, self.own):
+                spread._fold()
         self.busy_ns += own_ns
         if self.jitter_min_ns is None or jitter_ns < self.jitter_min_ns:
             self.jitter_min_ns = jitter_ns
@@ -413,13 +418,13 @@ class Scheduler:
 
     def _run_task(self, task: Task) -> None:
         # Runs for every scan of every task: the clock reads and the clock switch are
-        # written out rather than called.
+        # written out rather than called. Times are ints (ns) throughout.
         cpu = self.cpu
         realtime = self.realtime
         due = task.next_due
         start = cpu.clock() if realtime else cpu.t
-        host_start = time.perf_counter_ns()
-        task.clock.now_ns = int(start)
+        host_start = _perf_counter_ns()
+        task.clock.now_ns = start
         cpu.running.append(task)
         cpu.nested_ns.append(0)
         self._update_due(task.priority)
@@ -434,15 +439,15 @@ class Scheduler:
             nested = cpu.nested_ns.pop()
             _clock.ACTIVE = previous_clock
         end = cpu.clock() if realtime else cpu.t
-        exec_ns = int(end - start)
+        exec_ns = end - start
         if cpu.nested_ns:
             cpu.nested_ns[-1] += exec_ns      # the scan this one preempted loses that time
-        task.stats.record(exec_ns, time.perf_counter_ns() - host_start, int(start - due),
+        task.stats.record(exec_ns, _perf_counter_ns() - host_start, start - due,
                           exec_ns - nested)
         self._next_due(task, due, end)
         if task.watchdog_ns is not None:
             self._check_watchdog(task, exec_ns)
-        self._update_due(cpu.running[-1].priority if cpu.running else math.inf)
+        self._update_due(cpu.running[-1].priority if cpu.running else INFINITY)
 
     def _next_due(self, task: Task, due: float, end: float) -> None:
         if task.trigger is not None:
