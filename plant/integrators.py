@@ -141,6 +141,7 @@ class Integrator:
         if len(self.x) != len(plant.states):
             raise ValueError(f"state vector has {len(self.x)} values, "
                              f"{type(plant).__name__} has {len(plant.states)} states")
+        self._scalar_step = scalar_rk4(len(self.x), tuple(plant.inputs))
 
     @property
     def t(self) -> float:
@@ -159,7 +160,7 @@ class Integrator:
         scalar = plant.scalar_rates()
         if scalar is not None:
             rates, coefficients = scalar
-            step, x = scalar_rk4(len(self.x), plant.inputs), self.x
+            step, x = self._scalar_step, self.x
             for _ in range(self.substeps):
                 x = step(rates, coefficients, x, u, h)
             self.x = x
