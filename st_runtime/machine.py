@@ -111,7 +111,9 @@ class Machine:
         self.integrator = Integrator(coupling.plant, dt, coupling.substeps)
         self.plant_inputs = {name: 0.0 for name in coupling.plant.inputs}
         self.plant_inputs.update(coupling.constant_inputs)
-        self._feeds = [(channel, self._signal_reader(channel.signal, channel.value_of))
+        # By position: a scenario's channel fault replaces a channel of the list with a
+        # wrapper of the same signal.
+        self._feeds = [self._signal_reader(channel.signal, channel.value_of)
                        for channel in coupling.inputs]
         self._publish(0.0)
         self._one_step = self._plant_stepper()
@@ -207,7 +209,7 @@ class Machine:
     def _publish(self, dt: float) -> None:
         """The input channels follow the plant through a step of `dt` and sample it."""
         field = self.program.image.field
-        for channel, feed in self._feeds:
+        for channel, feed in zip(self.coupling.inputs, self._feeds):
             channel.plant_step(feed(), dt)
             channel.sample(field)
 

@@ -234,6 +234,35 @@ def test_channel_faults_delay_and_lost_output(tmp_path):
     assert undelayed[0].startswith("within plant.V = 10")
 
 
+def test_a_delayed_input_link_applied_during_the_run(tmp_path):
+    """A delay put on an A/D channel's link while the machine runs (the channel is
+    replaced by a wrapper then): from then on the sensor reads what the plant was half a
+    second earlier."""
+    path = tmp_path / "slow_sensor.toml"
+    path.write_text("""
+[scenario]
+duration = "T#3s"
+record = ["eng.%IW0", "plant.t1"]
+[[action]]
+at = "T#0s"
+set = { "%IX8.0" = true, "%IX8.2" = true }
+[[action]]
+at = "T#1s"
+channel = { "%IW0" = { delay = "T#500ms" } }
+[[expect]]
+kind = "no_fault"
+""", encoding="utf-8")
+    result = run_scenario(path, project_dir=WINDER)
+    assert result.passed, [str(f) for f in result.failures]
+    times, reading, tension = result.times, result.samples["eng.%IW0"], result.samples["plant.t1"]
+    late = {round(t, 2): x for t, x in zip(times, reading)}
+    then = {round(t, 2): x for t, x in zip(times, tension)}
+    step = 2000.0 / 32767                                           # one count of the A/D
+    assert all(abs(late[t] - then[t]) <= step for t in then if t < 1.0)
+    assert max(abs(then[t] - then[round(t - 0.5, 2)]) for t in then if t >= 1.6) > 10 * step
+    assert all(abs(late[t] - then[round(t - 0.5, 2)]) <= step for t in then if t >= 1.6)
+
+
 def test_a_noisy_sensor(tmp_path):
     path = tmp_path / "noise.toml"
     text = """
