@@ -1126,8 +1126,9 @@ class Generator:
         fraction of an attribute access. Returns those whose value `nodes` may change:
         the caller stores them back after the code (in a `finally`, also when a fault
         ends the scan; it emits the `try:` when the list is not empty). Only for code
-        that calls nothing but standard functions and standard FBs (another call could
-        read the instance) and that no task can preempt (a preempting task could)."""
+        whose calls cannot see the instance (`_cannot_see_instance`), without pointers,
+        references or properties, and that no task can preempt (a preempting task
+        could read the instance meanwhile)."""
         if self.timing is not None and self._pou_name not in self.unpreemptible:
             return []
         uses: dict[int, list] = {}
@@ -1165,8 +1166,9 @@ class Generator:
     def _cannot_see_instance(self, call: A.Call) -> bool:
         """Whether the code `call` runs cannot see the calling instance: a standard
         function or conversion (not ADR/REF), a standard FB instance's body, and, called
-        from a PROGRAM that takes no address of its variables, a user FB instance or
-        FUNCTION given no VAR_IN_OUT (nothing in ST can name a program instance)."""
+        from a PROGRAM that takes no address of its variables and that no POU names, a
+        user FB instance or FUNCTION given no VAR_IN_OUT (an FB instance cannot reach
+        a program's variables otherwise)."""
         callee = self.program.symbol_of(call.callee)
         if isinstance(callee, (SL.StdFunction, Conversion)):
             return getattr(callee, "name", "") not in ("ADR", "REF")

@@ -337,7 +337,7 @@ class Scheduler:
             if paused or self.speed != self._anchored_speed:
                 self.origin_ns = wall - int(start / (self.speed or 1.0))
                 self._anchored_speed = self.speed
-        end = self.end = start + duration_ns
+        end = self.end = start + int(duration_ns)   # times stay ints (ns)
         if self.realtime:
             gc.disable()   # no collector pauses inside deadlines; collected when idle
             if self.want_fifo and not self.fifo:
