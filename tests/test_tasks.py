@@ -267,3 +267,41 @@ END_RESOURCE END_CONFIGURATION
     task = prog.run_tasks(50_000_000).tasks[0]
     # 2 stores + FOR + 2 statements × 1000 rounds + IF + 1 store, 1 µs each.
     assert task.stats.exec_ns == [2_005_000] * 5
+
+
+@pytest.mark.parametrize("fold_every", [1, 16, 4096])
+def test_scan_statistics_are_the_same_however_they_are_batched(fold_every):
+    """Count, min, max, mean, p99 and the recent values of the task statistics do not
+    depend on how many scans are folded in at once (a paced scheduler folds often, a
+    virtual one in large batches); p99 is the upper edge of a bucket under 1 % wide."""
+    import math
+    import random
+
+    from st_runtime.runtime.scheduler import TaskStats, _Spread
+
+    rng = random.Random(7)
+    values = [rng.choice([20_500, 580_000, 3_610_000]) if rng.random() < 0.7
+              else rng.randrange(1, 50_000_000) for _ in range(20_000)]
+    stats = TaskStats(fold_every=fold_every)
+    for v in values:
+        stats.record(v, v, 0)
+    summary = stats.summary()
+    exact_p99 = sorted(values)[math.ceil(0.99 * len(values)) - 1]
+    assert stats.exec.count == len(values) == stats.cycles
+    assert summary["exec_min_us"] == round(min(values) / 1000, 3)
+    assert summary["exec_max_us"] == round(max(values) / 1000, 3)
+    assert summary["exec_mean_us"] == round(sum(values) / len(values) / 1000, 3)
+    assert exact_p99 <= stats.exec.p99() <= exact_p99 * 1.01
+    assert stats.exec_ns == values[-_Spread.KEEP:]
+    assert stats.exec.last == values[-1] and list(stats.own.recent) == []   # own keeps none
+
+
+def test_a_paced_scheduler_folds_its_statistics_in_small_batches():
+    from st_runtime.runtime.scheduler import PACED_FOLD, Scheduler, Task, _Spread
+
+    def task() -> Task:
+        return Task("T", 0, 10_000_000, lambda: None)
+
+    assert Scheduler([task()]).tasks[0].stats.fold_every == _Spread.FOLD
+    assert Scheduler([task()], realtime=True).tasks[0].stats.fold_every == PACED_FOLD
+    assert Scheduler([task()], speed=2.0).tasks[0].stats.fold_every == PACED_FOLD

@@ -30,6 +30,9 @@ from .faults import WatchdogFault
 
 INFINITY = math.inf
 _perf_counter_ns = time.perf_counter_ns
+PACED_FOLD = 16
+"""Scans between folds of the statistics in a paced run (a fold of 16 host times takes a
+few µs; the default batch of _Spread.FOLD, about a millisecond)."""
 REANCHOR_AFTER_NS = 100_000_000
 """A paced run that starts this long (wall) after the previous one ended sets its time
 base anew: the gap was a pause, not lateness to catch up on."""
@@ -84,7 +87,10 @@ class _Spread:
         if self._recent is not None:
             self._recent.extend(values)
         buckets = self._buckets
-        for value, times in Counter(values).items():
+        # Counting equal values first pays off in a large batch (virtual time repeats
+        # the same durations); a small one is cheaper value by value.
+        counted = Counter(values).items() if len(values) > 64 else ((v, 1) for v in values)
+        for value, times in counted:
             if value < 256:
                 key = value if value >= 0 else -1
             else:
@@ -179,6 +185,9 @@ class TaskStats:
     # exec less the scans of the tasks that preempted it (no list of recent values)
     own: _Spread = field(default_factory=lambda: _Spread(keep=0))
     busy_ns: int = 0                                 # total execution time, own only
+    # scans recorded between folds into the statistics (see fold); a paced scheduler
+    # makes it small: a large batch takes about a millisecond, a task start's delay
+    fold_every: int = _Spread.FOLD
 
     @property
     def exec_ns(self) -> list[int]:
@@ -196,14 +205,20 @@ class TaskStats:
         self.exec._pending.append(exec_ns)
         self.host._pending.append(host_ns)
         self.own._pending.append(own_ns)
-        if not self.cycles % _Spread.FOLD:
-            for spread in (self.exec, self.host, self.own):
-                spread._fold()
+        if not self.cycles % self.fold_every:
+            self.fold()
         self.busy_ns += own_ns
         if self.jitter_min_ns is None or jitter_ns < self.jitter_min_ns:
             self.jitter_min_ns = jitter_ns
         if self.jitter_max_ns is None or jitter_ns > self.jitter_max_ns:
             self.jitter_max_ns = jitter_ns
+
+    def fold(self) -> None:
+        """Take the recorded scans into the statistics now. They do that themselves when
+        read and every `fold_every` scans; a paced scheduler also calls this when it
+        waits, so that a batch rarely delays a task start."""
+        for spread in (self.exec, self.host, self.own):
+            spread._fold()
 
     def summary(self) -> dict[str, Any]:
         """cycles, last/min/max/mean/p99 of the execution times, jitter, overruns."""
@@ -297,6 +312,8 @@ class Scheduler:
         self.fifo = False       # whether it was granted
         for task in self.tasks:
             task.next_due = INFINITY if task.trigger is not None else 0
+            if realtime or speed:
+                task.stats.fold_every = PACED_FOLD
         self._event_tasks = [t for t in self.tasks if t.trigger is not None]
         self._higher: dict[float, list[Task]] = {}   # priority -> the tasks above it
 
@@ -404,6 +421,8 @@ class Scheduler:
         remaining = target - time.perf_counter_ns()
         if remaining > 2_000_000:
             gc.collect(0)   # young objects only: a cheap pass while there is time
+            for task in self.tasks:
+                task.stats.fold()   # the statistics' batch, here rather than after a scan
             remaining = target - time.perf_counter_ns()
         if remaining > 1_000_000:
             time.sleep((remaining - 1_000_000) / 1e9)   # sleep, then spin the last stretch
