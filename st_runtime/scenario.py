@@ -554,7 +554,7 @@ class _Binding:
         self.fail = fail
         self.writes: list[list[Callable[[float], None]]] = []   # per action, in order
         self.forced: dict[str, Callable[[], None]] = {}
-        self.forces = False     # whether some action may force an address
+        self.may_force = False   # whether some action forces an address
         self.channel_faults: dict[str, dict[str, Any]] = {}   # address → delay, lost
         for action in scenario.actions:
             self.writes.append(self._action(action))
@@ -657,7 +657,7 @@ class _Binding:
         raw, type_name = self._address_value(address, size, value, where, "force")
         writer = self._address_writer(address, area, type_name)
         key = address.upper()
-        self.forces = True
+        self.may_force = True
 
         def force() -> None:
             self.forced[key] = lambda: writer(raw)
@@ -831,7 +831,7 @@ class _Binding:
             writer = self._address_writer(target, area, type_name)
             field_side = self.program.image.field
             key = target.upper()
-            self.forces = True
+            self.may_force = True
 
             def write(v: float) -> None:
                 raw = int(round(v))
@@ -985,7 +985,7 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
         for write in forced.values():
             write()
 
-    if binding.forces:
+    if binding.may_force:
         machine.plant_step = forcing_plant_step  # looked up on the machine at each interrupt
     advance = machine.advancer()
 
