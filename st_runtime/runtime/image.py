@@ -369,12 +369,8 @@ class FieldImage(ImageSide):
     def setter(self, address_text: str, type_name: Optional[str] = None) -> Callable[[Any], None]:
         """The function `set_input(address_text, ..., type_name)` stores with (for a
         channel that drives its input at every plant step)."""
-        put = self._setters.get((address_text, type_name))
-        if put is None:
-            slot = _text_slot(address_text, type_name)
-            self._require_area(slot, "I", "set_input")
-            put = self._setters[(address_text, type_name)] = self._setter(slot)
-        return put
+        return self._accessor(self._setters, address_text, type_name, "I", "set_input",
+                              self._setter)
 
     def get_output(self, address_text: str, type_name: Optional[str] = None) -> Any:
         """Read an output as last flushed by a task: raw unsigned (bool for a bit) when
@@ -384,12 +380,20 @@ class FieldImage(ImageSide):
     def output_getter(self, address_text: str, type_name: Optional[str] = None) -> Callable[[], Any]:
         """The function `get_output(address_text, type_name)` reads with (for a channel
         that reads its output at every plant step)."""
-        get = self._output_getters.get((address_text, type_name))
-        if get is None:
+        return self._accessor(self._output_getters, address_text, type_name, "Q",
+                              "get_output", self.getter)
+
+    def _accessor(self, cache: dict, address_text: str, type_name: Optional[str], area: str,
+                  method: str, make: Callable[[_Slot], Any]) -> Any:
+        """The accessor `make` builds for an address of `area`, made once per address
+        and type (`method` names the caller in the message for an address of another
+        area)."""
+        found = cache.get((address_text, type_name))
+        if found is None:
             slot = _text_slot(address_text, type_name)
-            self._require_area(slot, "Q", "get_output")
-            get = self._output_getters[(address_text, type_name)] = self.getter(slot)
-        return get
+            self._require_area(slot, area, method)
+            found = cache[(address_text, type_name)] = make(slot)
+        return found
 
     def _setter(self, slot: _Slot) -> Callable[[Any], None]:
         """A function storing a value at `slot`, with the address checked once. The A/D
