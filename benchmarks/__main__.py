@@ -7,7 +7,7 @@ and noisy: every ratio is measured side by side within its benchmark, medians or
 several repetitions), prints its own report, and hands its headline numbers back; the
 table at the end lists them against the targets of issue 9. `--quick` shortens every
 benchmark (for a smoke run; its numbers are rougher), `--memory-hours` sets the length
-of the memory benchmark's virtual run (default 24; it takes about 15 minutes).
+of the memory benchmark's virtual run (default 24; it takes about 8 minutes).
 """
 
 from __future__ import annotations
