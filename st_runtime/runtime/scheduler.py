@@ -49,9 +49,10 @@ class _Spread:
     wide.
 
     Speed: every scan of every task adds three durations, so `add` only appends to a
-    list, and the statistics take in what was added when they are read or when FOLD
-    values have piled up: then equal durations (most, in virtual time) are bucketed
-    once, and min, max and sum run over the batch in C."""
+    list, and the statistics take in what was added when they are read or when the
+    owner folds them (TaskStats, every FOLD scans, or fewer): then equal durations
+    (most, in virtual time) are bucketed once, and min, max and sum run over the batch
+    in C."""
 
     KEEP = 10_000
     FOLD = 4096
@@ -65,15 +66,11 @@ class _Spread:
         self._recent: Optional[deque[int]] = deque(maxlen=keep) if keep else None
         self._buckets: dict[int, int] = {}
         self._pending: list[int] = []
+        # Add one duration (ns, an int): the list's own append, called without a frame.
+        self.add: Callable[[int], None] = self._pending.append
 
-    def add(self, value: int) -> None:
-        """Add one duration (ns, an int)."""
-        pending = self._pending
-        pending.append(value)
-        if len(pending) >= self.FOLD:
-            self._fold()
-
-    def _fold(self) -> None:
+    def fold(self) -> None:
+        """Take the added durations into the statistics."""
         values = self._pending
         if not values:
             return
@@ -108,19 +105,19 @@ class _Spread:
     @property
     def total(self) -> int:
         """Their sum (ns)."""
-        self._fold()
+        self.fold()
         return self._total
 
     @property
     def low(self) -> Optional[int]:
         """The shortest (None before the first)."""
-        self._fold()
+        self.fold()
         return self._low
 
     @property
     def high(self) -> Optional[int]:
         """The longest (None before the first)."""
-        self._fold()
+        self.fold()
         return self._high
 
     @property
@@ -133,13 +130,13 @@ class _Spread:
     @property
     def recent(self) -> deque[int]:
         """The latest `keep` durations, oldest first."""
-        self._fold()
+        self.fold()
         return self._recent if self._recent is not None else deque(maxlen=0)
 
     @property
     def buckets(self) -> dict[int, int]:
         """The histogram: bucket key -> count."""
-        self._fold()
+        self.fold()
         return self._buckets
 
     @staticmethod
@@ -201,10 +198,9 @@ class TaskStats:
         tasks that preempted it; default: all of exec)."""
         own_ns = exec_ns if own_ns is None else own_ns
         self.cycles += 1
-        # _Spread.add three times over, without the calls: this runs at every scan.
-        self.exec._pending.append(exec_ns)
-        self.host._pending.append(host_ns)
-        self.own._pending.append(own_ns)
+        self.exec.add(exec_ns)
+        self.host.add(host_ns)
+        self.own.add(own_ns)
         if not self.cycles % self.fold_every:
             self.fold()
         self.busy_ns += own_ns
@@ -215,10 +211,10 @@ class TaskStats:
 
     def fold(self) -> None:
         """Take the recorded scans into the statistics now. They do that themselves when
-        read and every `fold_every` scans; a paced scheduler also calls this when it
-        waits, so that a batch rarely delays a task start."""
+        read, and `record` calls this every `fold_every` scans; a paced scheduler also
+        calls it when it waits, so that a batch rarely delays a task start."""
         for spread in (self.exec, self.host, self.own):
-            spread._fold()
+            spread.fold()
 
     def summary(self) -> dict[str, Any]:
         """cycles, last/min/max/mean/p99 of the execution times, jitter, overruns."""
