@@ -341,6 +341,43 @@ class ImageSide:
             return lambda: bool((data[offset] >> bit) & 1)
         return lambda: self._get(slot)
 
+    def putter(self, slot: _Slot) -> Callable[[Any], None]:
+        """A function storing a value at `slot`, with the address checked once (the A/D
+        channels drive their inputs at every plant step, a task stores its located
+        outputs at every scan): one struct store or bit operation, and a value that does
+        not fit goes through the codec, which says why and stores nothing."""
+        area = self._areas[slot.area]
+        area._check(slot)
+        data, codec, text, offset = area.data, slot.codec, slot.text, slot.offset
+        if slot.size == "X":
+            mask = 1 << slot.bit
+
+            def put_bit(value: Any) -> None:
+                if value is True:
+                    data[offset] |= mask
+                elif value is False:
+                    data[offset] &= ~mask & 0xFF
+                else:
+                    area.write(slot, codec.encode(value, text))
+
+            return put_bit
+        packer = _STRUCTS.get((codec.kind, slot.size))
+        if packer is None:
+            return lambda value: area.write(slot, codec.encode(value, text))
+        pack_into = packer.pack_into
+        bits = SIZE_BITS[slot.size]
+        low, high = (-(1 << (bits - 1)), (1 << (bits - 1)) - 1) if codec.kind == "signed" \
+            else (0, (1 << bits) - 1)
+
+        def put(value: Any) -> None:
+            # Checked first: a struct that refuses a value has already zeroed its bytes.
+            if value.__class__ is int and low <= value <= high:
+                pack_into(data, offset, value)
+            else:
+                area.write(slot, codec.encode(value, text))
+
+        return put
+
     def write_address(self, text: str, value: Any, type_name: Optional[str] = None) -> None:
         """Write an address given as text ('%QX0.1'); raw unless a type name is given."""
         self._put(_text_slot(text, type_name), value)
@@ -370,7 +407,7 @@ class FieldImage(ImageSide):
         """The function `set_input(address_text, ..., type_name)` stores with (for a
         channel that drives its input at every plant step)."""
         return self._accessor(self._setters, address_text, type_name, "I", "set_input",
-                              self._setter)
+                              self.putter)
 
     def get_output(self, address_text: str, type_name: Optional[str] = None) -> Any:
         """Read an output as last flushed by a task: raw unsigned (bool for a bit) when
@@ -394,30 +431,6 @@ class FieldImage(ImageSide):
             self._require_area(slot, area, method)
             found = cache[(address_text, type_name)] = make(slot)
         return found
-
-    def _setter(self, slot: _Slot) -> Callable[[Any], None]:
-        """A function storing a value at `slot`, with the address checked once. The A/D
-        channels drive their inputs at every plant step; this makes that one struct
-        store (a value it refuses goes through the codec, which says why)."""
-        area = self._areas[slot.area]
-        area._check(slot)
-        data, codec, text, offset = area.data, slot.codec, slot.text, slot.offset
-        packer = _STRUCTS.get((codec.kind, slot.size))
-        if packer is None:
-            return lambda value: area.write(slot, codec.encode(value, text))
-        pack_into = packer.pack_into
-        bits = SIZE_BITS[slot.size]
-        low, high = (-(1 << (bits - 1)), (1 << (bits - 1)) - 1) if codec.kind == "signed" \
-            else (0, (1 << bits) - 1)
-
-        def put(value: Any) -> None:
-            # Checked first: a struct that refuses a value has already zeroed its bytes.
-            if value.__class__ is int and low <= value <= high:
-                pack_into(data, offset, value)
-            else:
-                area.write(slot, codec.encode(value, text))
-
-        return put
 
     @staticmethod
     def _require_area(slot: _Slot, area: str, method: str) -> None:
@@ -445,22 +458,27 @@ class ProcessImage(ImageSide):
         self.field = FieldImage({"I": _Area("I", input_bytes), "Q": _Area("Q", output_bytes),
                                  "M": memory})
         self.forces: dict[str, tuple[_Slot, Any]] = {}   # address text -> (slot, value)
+        # the areas a latch and a flush copy, at every task scan
+        self._task_inputs, self._field_inputs = self._areas["I"].data, self.field._areas["I"].data
+        self._task_outputs, self._field_outputs = self._areas["Q"].data, self.field._areas["Q"].data
 
     def latch_inputs(self) -> None:
         """Copy the whole field input area into the task's input area (scan start); a
         forced input or memory address then gets its forced value."""
-        self._areas["I"].data[:] = self.field._areas["I"].data
-        for slot, value in self.forces.values():
-            if slot.area in "IM":
-                self._put(slot, value)
+        self._task_inputs[:] = self._field_inputs
+        if self.forces:
+            for slot, value in self.forces.values():
+                if slot.area in "IM":
+                    self._put(slot, value)
 
     def flush_outputs(self) -> None:
         """Copy the whole task output area to the field output area (scan end); a forced
         output reaches the field with its forced value."""
-        self.field._areas["Q"].data[:] = self._areas["Q"].data
-        for slot, value in self.forces.values():
-            if slot.area == "Q":
-                self.field._put(slot, value)
+        self._field_outputs[:] = self._task_outputs
+        if self.forces:
+            for slot, value in self.forces.values():
+                if slot.area == "Q":
+                    self.field._put(slot, value)
 
     def force(self, address_text: str, value: Any, type_name: Optional[str] = None) -> None:
         """A programming tool's force of an I/O or memory address: the program sees the
@@ -492,41 +510,28 @@ class ProcessImage(ImageSide):
 
     def scan_io(self, bindings: Iterable[Binding]) -> tuple[Callable[[], None], Callable[[], None]]:
         """`begin_scan` and `end_scan` for one fixed list of bindings, as two functions
-        made for it: each binding's bytes are reached through a precompiled struct at
-        its offset (a task's scan calls them every cycle; the general path decodes
-        through the codec and the area at each access, several times slower)."""
-        bindings = list(bindings)
-        task_in, field_in = self._areas["I"].data, self.field._areas["I"].data
-        task_q, field_q = self._areas["Q"].data, self.field._areas["Q"].data
+        made for it: each binding reads and stores through an accessor made once
+        (`getter`, `putter`: a struct at its offset), not through the codec and the
+        area at each access, which was several times slower at every task scan."""
         loads, stores = [], []
         for binding in bindings:
-            slot = binding.slot
-            self._areas[slot.area]._check(slot)
-            data = self._areas[slot.area].data
-            codec = _STRUCTS.get((slot.codec.kind, slot.size))
+            slot, instance, attribute = binding.slot, binding.instance, binding.attribute
             if slot.area in "IM":
-                loads.append(_loader(binding, slot, data, codec, self))
+                get = self.getter(slot)
+                loads.append(lambda get=get, o=instance, a=attribute: setattr(o, a, get()))
             if slot.area in "QM":
-                stores.append(_storer(binding, slot, data, codec, self))
-        forces = self.forces
+                put = self.putter(slot)
+                stores.append(lambda put=put, o=instance, a=attribute: put(getattr(o, a)))
 
         def begin() -> None:
-            task_in[:] = field_in
-            if forces:
-                for slot, value in forces.values():
-                    if slot.area in "IM":
-                        self._put(slot, value)
+            self.latch_inputs()
             for load in loads:
                 load()
 
         def end() -> None:
             for store in stores:
                 store()
-            field_q[:] = task_q
-            if forces:
-                for slot, value in forces.values():
-                    if slot.area == "Q":
-                        self.field._put(slot, value)
+            self.flush_outputs()
 
         return begin, end
 
@@ -541,7 +546,7 @@ class ProcessImage(ImageSide):
         self.flush_outputs()
 
 
-# ---------------------------------------------------------------- scan I/O
+# ---------------------------------------------------------------- struct formats
 
 _STRUCTS = {("signed", "B"): struct.Struct("<b"), ("signed", "W"): struct.Struct("<h"),
             ("signed", "D"): struct.Struct("<i"), ("signed", "L"): struct.Struct("<q"),
@@ -550,41 +555,6 @@ _STRUCTS = {("signed", "B"): struct.Struct("<b"), ("signed", "W"): struct.Struct
             ("real", "L"): struct.Struct("<d")}
 """The values whose bytes a struct format reads and writes exactly as their codec does
 (a REAL is rounded by its codec; a CHAR, a bit and a REAL take the codec's path)."""
-
-
-def _loader(binding: "Binding", slot: _Slot, data: bytearray, codec: Optional[struct.Struct],
-            side: ImageSide) -> Callable[[], None]:
-    """A function copying the image value at `slot` into the bound variable."""
-    instance, attribute, offset = binding.instance, binding.attribute, slot.offset
-    if codec is not None:
-        unpack_from = codec.unpack_from
-        return lambda: setattr(instance, attribute, unpack_from(data, offset)[0])
-    if slot.size == "X":
-        bit = slot.bit
-        return lambda: setattr(instance, attribute, bool((data[offset] >> bit) & 1))
-    return lambda: setattr(instance, attribute, side._get(slot))
-
-
-def _storer(binding: "Binding", slot: _Slot, data: bytearray, codec: Optional[struct.Struct],
-            side: ImageSide) -> Callable[[], None]:
-    """A function copying the bound variable into the image at `slot`. The program's
-    variables always hold values of their type, so the value is not checked: one that
-    does not fit (an engine bug) raises struct.error, its bytes zeroed."""
-    instance, attribute, offset = binding.instance, binding.attribute, slot.offset
-    if codec is not None:
-        pack_into = codec.pack_into
-        return lambda: pack_into(data, offset, getattr(instance, attribute))
-    if slot.size == "X":
-        mask = 1 << slot.bit
-
-        def store_bit() -> None:
-            if getattr(instance, attribute):
-                data[offset] |= mask
-            else:
-                data[offset] &= ~mask & 0xFF
-
-        return store_bit
-    return lambda: side._put(slot, getattr(instance, attribute))
 
 
 # ---------------------------------------------------------------- bindings
