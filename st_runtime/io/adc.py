@@ -141,10 +141,8 @@ class AnalogInput(Channel):
         if self.noise_std > 0.0:
             eng += self.rng.gauss(0.0, self.noise_std)
         raw = self.raw_for(eng)
-        if field is not self._field:
-            field.set_input(self.address, raw, self.type_name)   # checks the address
-            self._field, self._put = field, field.setter(self.address, self.type_name)
-        else:
-            self._put(raw)
+        if field is not self._field:     # the address is checked once per field image
+            self._put, self._field = field.setter(self.address, self.type_name), field
+        self._put(raw)
         self.raw = raw
         return raw
