@@ -811,8 +811,7 @@ class Generator:
         if scope.instance_temps:
             scope.instance_temps = {
                 text: entry for text, entry in scope.instance_temps.items()
-                if not any(self._writes((s,), sym) or self._stores_into((s,), sym)
-                           for sym in entry[1])}
+                if not any(self._writes((s,), sym) for sym in entry[1])}
         saved = self._span, scope.indent
         self._span = s.span
         scope.indent = indent
@@ -1157,7 +1156,7 @@ class Generator:
             local = f"{py_name(sym.name)}__l"
             self.emit(indent, f"{local} = self.{py_name(sym.name)}")
             scope.aliases[id(sym)] = local
-            if sym is keep or self._writes(nodes, sym) or self._stores_into(nodes, sym):
+            if sym is keep or self._writes(nodes, sym):
                 written.append((sym, local))
         if written:
             self.emit(indent, "try:")
@@ -1234,26 +1233,20 @@ class Generator:
             for sym, local in held:
                 self.emit(indent, f"self.{py_name(sym.name)} = {local}")
 
-    def _stores_into(self, body: tuple, sym: VarSymbol) -> bool:
-        """True when a statement of `body` assigns a part of variable `sym` (a bit, an
-        element, a field): a held integer changes with its bits."""
-        for node in _walk(body):
-            if isinstance(node, A.Assign):
-                target = node.target
-                while isinstance(target, (A.Member, A.BitAccess, A.Index)):
-                    target = target.base
-                if isinstance(target, A.Name) and self.program.symbol_of(target) is sym:
-                    return True
-        return False
-
     def _writes(self, body: tuple, sym: VarSymbol) -> bool:
-        """True when a statement of `body` may change variable `sym` (assigns it, passes
-        it to `=>` or a VAR_IN_OUT, takes its address, or uses it as a FOR counter)."""
+        """True when a statement of `body` may change variable `sym` (assigns it or a
+        part of it, a bit, an element or a field; passes it to `=>` or a VAR_IN_OUT,
+        takes its address, or uses it as a FOR counter)."""
         def is_sym(e: Any) -> bool:
             return isinstance(e, A.Name) and self.program.symbol_of(e) is sym
 
+        def root(target: Any) -> Any:
+            while isinstance(target, (A.Member, A.BitAccess, A.Index)):
+                target = target.base
+            return target
+
         for node in _walk(body):
-            if isinstance(node, A.Assign) and (is_sym(node.target) or
+            if isinstance(node, A.Assign) and (is_sym(root(node.target)) or
                                                (node.op == "REF=" and is_sym(node.value))):
                 return True
             if isinstance(node, A.For) and is_sym(node.var):
