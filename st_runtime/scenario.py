@@ -117,6 +117,8 @@ from itertools import islice
 from pathlib import Path
 from typing import Any, Callable, Optional
 
+import numpy as np
+
 from .frontend.literals import LiteralError, duration_ns
 from .runtime.faults import PlcFault
 from .runtime.image import SIZE_TYPES, parse_address
@@ -1041,6 +1043,8 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
     host_s = time.perf_counter() - started
 
     failures: list[Failure] = []
+    arrays: dict[str, np.ndarray] = {}      # each checked signal's samples, made once
+    time_array = np.array(times)
     for e in scenario.expectations:
         if e.kind == "no_fault":
             continue
@@ -1050,7 +1054,9 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
             failure = _record_golden(e, times, values) if update_golden else \
                 _check_golden(e, times, values)
         else:
-            failure = _check(e, times, values[e.signal])
+            if e.signal not in arrays:
+                arrays[e.signal] = np.array(values[e.signal])
+            failure = _check(e, time_array, arrays[e.signal])
         if failure is not None:
             failures.append(failure)
     if fault is not None:
@@ -1067,67 +1073,78 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
     return result
 
 
-def _check(e: Expectation, times: list[float], xs: list[float]) -> Optional[Failure]:
-    lo_s, hi_s = e.from_ns / 1e9, e.to_ns / 1e9
-    window = [(t, x) for t, x in zip(times, xs) if lo_s - 1e-12 <= t <= hi_s + 1e-12
-              and not math.isnan(x)]     # NaN: not available yet (a D/A before its first write)
+def _check(e: Expectation, times: np.ndarray, xs: np.ndarray) -> Optional[Failure]:
+    """One expectation on a signal's samples (`times` ascending, both arrays): a run
+    records every 10 ms, so a long one has hundreds of thousands, checked as arrays."""
+    lo = int(np.searchsorted(times, e.from_ns / 1e9 - 1e-12, "left"))
+    hi = int(np.searchsorted(times, e.to_ns / 1e9 + 1e-12, "right"))
+    ts, vs = times[lo:hi], xs[lo:hi]
+    known = ~np.isnan(vs)        # NaN: not available yet (a D/A before its first write)
+    if not known.all():
+        ts, vs = ts[known], vs[known]
     what = e.describe()
-    if not window:
+    if not len(vs):
         return Failure(what, None, None, f"{what}: no sample was recorded in the window "
                        "(the run ended early)")
-
-    def inside(x: float) -> bool:
+    with np.errstate(invalid="ignore"):
         if e.equals is not None:
-            return x == e.equals
-        return (e.low is None or x >= e.low) and (e.high is None or x <= e.high)
+            inside = vs == e.equals
+            distance = np.abs(vs - e.equals)
+        else:
+            inside = np.ones(len(vs), dtype=bool)
+            distance = np.zeros(len(vs))
+            if e.low is not None:
+                inside &= vs >= e.low
+                distance = np.maximum(distance, e.low - vs)
+            if e.high is not None:
+                inside &= vs <= e.high
+                distance = np.maximum(distance, vs - e.high)
 
-    def distance(x: float) -> float:
-        if math.isnan(x):
-            return math.inf
-        if e.equals is not None:
-            return abs(x - e.equals)
-        return max((e.low - x) if e.low is not None else 0.0,
-                   (x - e.high) if e.high is not None else 0.0)
+    def sample(i: int) -> tuple[float, float]:
+        return float(ts[i]), float(vs[i])
 
     if e.kind in ("within", "never"):
-        bad = [(t, x) for t, x in window if not inside(x)]
-        if not bad:
+        bad = np.flatnonzero(~inside)
+        if not len(bad):
             return None
-        t, x = bad[0]
-        worst_t, worst_x = max(bad, key=lambda p: distance(p[1]))
-        extra = "" if (worst_t, worst_x) == (t, x) else \
-            f" (worst {_num(worst_x)} at t = {_t(worst_t)} s)"
+        t, x = sample(bad[0])
+        worst = bad[int(np.argmax(distance[bad]))]
+        extra = "" if worst == bad[0] else \
+            f" (worst {_num(sample(worst)[1])} at t = {_t(sample(worst)[0])} s)"
         return Failure(what, t, x, f"{what}: at t = {_t(t)} s the value was {_num(x)}"
-                       f"{extra}; {len(bad)} of {len(window)} samples outside")
+                       f"{extra}; {len(bad)} of {len(vs)} samples outside")
     if e.kind == "settles":
         due = (e.after_ns + e.within_ns) / 1e9
-        tail = [(t, x) for t, x in window if t >= e.after_ns / 1e9 - 1e-12]
-        bad = [(t, x) for t, x in tail if not inside(x)]
-        late = [(t, x) for t, x in bad if t >= due - 1e-12]
-        if not late:
+        bad = np.flatnonzero(~inside & (ts >= e.after_ns / 1e9 - 1e-12))
+        late = bad[ts[bad] >= due - 1e-12]
+        if not len(late):
             return None
-        t, x = late[0]
-        last_t, last_x = bad[-1]
-        settled = (f"it settled only after t = {_t(last_t)} s" if last_t < hi_s - 1e-9 else
-                   f"at the end (t = {_t(last_t)} s) it was {_num(last_x)}")
+        t, x = sample(late[0])
+        last_t, last_x = sample(bad[-1])
+        settled = (f"it settled only after t = {_t(last_t)} s" if last_t < e.to_ns / 1e9 - 1e-9
+                   else f"at the end (t = {_t(last_t)} s) it was {_num(last_x)}")
         return Failure(what, t, x, f"{what}: at t = {_t(t)} s the value was {_num(x)} "
                        f"(it had to stay in the band from t = {_t(due)} s); {settled}")
     if e.kind == "eventually":
-        if any(inside(x) for _, x in window):
+        if inside.any():
             return None
-        t, x = min(window, key=lambda p: distance(p[1]))
+        t, x = sample(int(np.argmin(distance)))
         return Failure(what, t, x, f"{what}: the value never reached the band; closest at "
                        f"t = {_t(t)} s the value was {_num(x)}")
     if e.kind == "max_step":
-        bad = [(t, x1 - x0, x0, x1) for (_, x0), (t, x1) in zip(window, window[1:])
-               if not abs(x1 - x0) <= e.limit]
-        if not bad:
+        with np.errstate(invalid="ignore"):
+            steps = np.diff(vs)
+            size = np.abs(steps)
+        bad = np.flatnonzero(~(size <= e.limit))
+        if not len(bad):
             return None
-        t, step, x0, x1 = bad[0]
-        worst = max(bad, key=lambda b: abs(b[1]) if not math.isnan(b[1]) else math.inf)
-        extra = "" if worst is bad[0] else f" (worst {_num(worst[1])} at t = {_t(worst[0])} s)"
+        first = bad[0]
+        t, x1 = sample(first + 1)
+        worst = bad[int(np.argmax(np.where(np.isnan(size[bad]), np.inf, size[bad])))]
+        extra = "" if worst == first else \
+            f" (worst {_num(float(steps[worst]))} at t = {_t(float(ts[worst + 1]))} s)"
         return Failure(what, t, x1, f"{what}: at t = {_t(t)} s the value was {_num(x1)}, a "
-                       f"step of {_num(step)} from {_num(x0)}{extra}")
+                       f"step of {_num(float(steps[first]))} from {_num(float(vs[first]))}{extra}")
     raise AssertionError(e.kind)
 
 

@@ -86,6 +86,56 @@ limit = "T#1ms"
 """
 
 
+def _checked(samples: list[float], **expectation):
+    """The failure `_check` gives for samples at 0, 10, 20 ... ms (None: it holds)."""
+    import numpy as np
+
+    from st_runtime.scenario import Expectation, _check
+
+    e = Expectation(index=1, signal="s", **expectation)
+    times = np.array([i / 100 for i in range(len(samples))])
+    return _check(e, times, np.array(samples, dtype=float))
+
+
+NAN = float("nan")
+
+
+def test_the_checks_name_the_first_and_the_worst_sample_and_skip_missing_ones():
+    """The window is inclusive at both ends; NaN samples (nothing there yet) are left out,
+    of the check and of the counts."""
+    band = dict(kind="within", low=0.0, high=1.0, from_ns=10_000_000, to_ns=40_000_000)
+    assert _checked([5.0, 0.5, NAN, 1.0, 0.0, 9.0], **band) is None
+    failure = _checked([5.0, 0.5, 1.5, NAN, 3.0, 9.0], **band)
+    assert (failure.time_s, failure.value) == (0.02, 1.5)
+    assert failure.message.endswith("at t = 0.02 s the value was 1.5 (worst 3 at t = 0.04 s);"
+                                    " 2 of 3 samples outside")
+    equal = _checked([2.0, 1.0, 1.0, 2.0], kind="never", equals=1.0, to_ns=30_000_000)
+    assert equal.message.endswith("at t = 0.00 s the value was 2; 2 of 4 samples outside")
+    assert "no sample was recorded" in _checked([NAN, NAN], **band).message
+
+
+def test_settles_eventually_and_max_step_say_where_they_failed():
+    settles = dict(kind="settles", low=0.0, high=1.0, after_ns=10_000_000,
+                   within_ns=20_000_000, to_ns=60_000_000)
+    assert _checked([9.0, 9.0, 9.0, 0.5, 0.5, 0.5, 0.5], **settles) is None
+    late = _checked([9.0, 9.0, 9.0, 5.0, 0.5, 0.5, 0.5], **settles)
+    assert (late.time_s, late.value) == (0.03, 5.0)
+    assert late.message.endswith("(it had to stay in the band from t = 0.03 s); it settled "
+                                 "only after t = 0.03 s")
+    never = _checked([9.0, 9.0, 9.0, 5.0, 0.5, 0.5, 7.0], **settles)
+    assert never.message.endswith("at the end (t = 0.06 s) it was 7")
+    closest = _checked([9.0, 3.0, -0.5, 4.0], kind="eventually", low=0.0, high=1.0,
+                       to_ns=30_000_000)
+    assert (closest.time_s, closest.value) == (0.02, -0.5)
+    assert closest.message.endswith("never reached the band; closest at t = 0.02 s the value "
+                                    "was -0.5")
+    steps = _checked([0.0, 0.5, 2.0, NAN, 2.5, 6.0], kind="max_step", limit=1.0,
+                     to_ns=50_000_000)
+    assert (steps.time_s, steps.value) == (0.02, 2.0)
+    assert steps.message.endswith("at t = 0.02 s the value was 2, a step of 1.5 from 0.5 "
+                                  "(worst 3.5 at t = 0.05 s)")
+
+
 def test_every_violated_expectation_is_reported_with_its_time_and_value(tmp_path):
     path = write(tmp_path, VIOLATED)
     result = run_scenario(path, project_dir=WINDER, trace_dir=tmp_path / "out")

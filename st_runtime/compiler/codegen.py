@@ -745,7 +745,7 @@ class Generator:
             return _wrap_text(code.text, width, signed)
         if isinstance(t, T.Elementary) and t.category == "real":
             if t.bits == 32:
-                if code.single or (_is_real(source) and T.strip(source) is T.REAL and code.simple):
+                if code.single:
                     return code.text
                 if _int_bits(source) is not None and _magnitude(source) > 53:
                     return f"rt__int_to_real({code.text})"   # LINT/ULINT: round once
@@ -753,6 +753,8 @@ class Generator:
                 if constant is not None and math.isfinite(to_real(constant)) and \
                         abs(constant) < (1 << 53):
                     return repr(to_real(constant))          # rounded here, not at each store
+                if _is_real(source) and T.strip(source) is T.REAL and code.simple:
+                    return code.text     # a REAL variable: it holds a single already
                 return f"rt__to_real({code.text})"
             if _int_bits(source) is not None:
                 return f"b__float({code.text})"
@@ -1641,6 +1643,10 @@ class Generator:
             pyop = {"=": "==", "<>": "!="}.get(op, op)
             return Code(f"({left.text} {pyop} {right.text})", 1)
         real = _is_real(t)
+        if real and op in ("+", "-", "*", "/"):
+            folded = _folded_real(left.text, op, right.text)
+            if folded is not None:
+                return folded
         if op == "**":
             return Code(f"rt__expt({left.text}, {right.text})", 0)
         if op in ("/", "MOD") and not real and _int_bits(t) is not None:
@@ -2079,9 +2085,20 @@ class Generator:
         if _int_bits(source) is not None and isinstance(source, T.Elementary):
             # The conversion takes a value of its source type: wrap a wider intermediate.
             value = Code(self.coerce(value, source, source), value.bits, nonneg=value.nonneg)
+        folded = _folded_conversion(value.text, T.concrete(source), target, source_name,
+                                    target_name)
+        if folded is not None:
+            return folded
+        to_single = isinstance(target, T.Elementary) and target.category == "real" and \
+            target.bits == 32
+        if isinstance(target, T.Elementary) and target.category == "real" and \
+                isinstance(source, T.Elementary) and source.is_integral and \
+                _magnitude(source) <= (24 if to_single else 53):
+            # Every value of the source is exact in the target: nothing to round.
+            return Code(f"b__float({value.text})", 0, single=to_single)
         fn = self.helper(f"cv__{source_name}_{target_name}",
                          f"SF.conversion({source_name!r}, {target_name!r})")
-        code = Code(f"{fn}({value.text})", _magnitude(target))
+        code = Code(f"{fn}({value.text})", _magnitude(target), single=to_single)
         if isinstance(target, T.StringType):
             bits = _int_bits(source) if isinstance(source, T.Elementary) and source.is_integral else None
             if bits is not None:
@@ -2090,6 +2107,54 @@ class Generator:
             else:
                 code.strlen = 255
         return code
+
+
+def _folded_real(left: str, op: str, right: str) -> Optional[Code]:
+    """`left op right` of two number literals, computed here in double precision as the
+    generated code would compute it (`TIME_TO_REAL(T#50ms) / 1000.0` becomes 0.05); None
+    unless both are literals and the result is finite."""
+    a, b = _number_literal(left), _number_literal(right)
+    if a is None or b is None or (op == "/" and b == 0.0):
+        return None
+    value = a + b if op == "+" else a - b if op == "-" else a * b if op == "*" else a / b
+    if not math.isfinite(value):
+        return None
+    return Code(repr(value) if value >= 0 else f"({value!r})", 0, simple=True,
+                single=to_real(value) == value)
+
+
+_FOLDABLE = ("bool", "signed", "unsigned", "bits", "real", "time")
+
+
+def _folded_conversion(text: str, source: T.Type, target: T.Type, source_name: str,
+                       target_name: str) -> Optional[Code]:
+    """A conversion of a number literal between numeric, bit string and time types,
+    computed here by the run time's own converter (`TIME_TO_REAL(CONTROL_PERIOD)`, the
+    constant inlined as 50, becomes 50.0); None for anything else."""
+    if not (isinstance(source, T.Elementary) and isinstance(target, T.Elementary)
+            and source.category in _FOLDABLE and target.category in _FOLDABLE):
+        return None
+    literal = _number_literal(text)
+    if literal is None:
+        return None
+    if source.category != "real":
+        if not literal.is_integer():
+            return None
+        literal = int(literal)
+    from .stdlib.functions import conversion
+
+    try:
+        value = conversion(source_name, target_name)(literal)
+    except (ArithmeticError, ValueError):
+        return None     # left to the run time, which reports it where it happens
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, bool):
+        return Code(repr(value), 1, simple=True, nonneg=True)
+    shown = repr(value) if value >= 0 else f"({value!r})"
+    if isinstance(value, float):
+        return Code(shown, 0, simple=True, single=target.bits == 32)
+    return Code(shown, max(1, abs(value).bit_length()), simple=True, nonneg=value >= 0)
 
 
 _NUMBER = re.compile(r"\(?-?(?:\d+\.?\d*(?:e[+-]?\d+)?|\.\d+(?:e[+-]?\d+)?)\)?", re.IGNORECASE)

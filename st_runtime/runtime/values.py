@@ -20,12 +20,16 @@ import struct
 
 _F32 = struct.Struct("<f")
 _F32_MAX = 3.4028234663852886e38
+# Bound once: every REAL store of a computed value goes through to_real, and the two
+# attribute lookups on _F32 were a third of its cost.
+_pack_f32, _unpack_f32 = _F32.pack, _F32.unpack
+_EXACT_IN_REAL = 1 << 24    # integers up to this magnitude are exact in single precision
 
 
 def to_real(x: float) -> float:
     """Round to IEEE single precision (overflow gives ±inf, as a REAL store on a PLC)."""
     try:
-        return _F32.unpack(_F32.pack(x))[0]
+        return _unpack_f32(_pack_f32(x))[0]
     except OverflowError:
         return math.copysign(math.inf, x)
 
@@ -33,6 +37,8 @@ def to_real(x: float) -> float:
 def int_to_real(v: int) -> float:
     """An integer rounded once, to nearest-even, to single precision (an int beyond 2**53
     converted to double first would be rounded twice)."""
+    if -_EXACT_IN_REAL <= v <= _EXACT_IN_REAL:
+        return float(v)                  # exact: nothing to round
     if -(1 << 53) < v < (1 << 53):
         return to_real(float(v))         # float(v) is exact, so only to_real rounds
     magnitude = abs(v)
