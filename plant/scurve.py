@@ -263,31 +263,37 @@ class SCurve:
         if not dt > 0.0:
             raise ValueError(f"dt must be positive, got {dt!r}")
         self._update_mode()
-        lim = self.limits
+        goal = self.goal
         v, a = self.v, self.a
-        a_bound = max(lim.a_max, abs(a))
-        segments, v_end = plan(v, a, self.goal, lim.a_max, lim.j_max)
-        rest = dt
-        for dur, j in segments:
-            if dur <= 0.0:
-                continue
-            if dur > rest:
-                v += a * rest + 0.5 * j * rest * rest
-                a += j * rest
-                break
-            v += a * dur + 0.5 * j * dur * dur
-            a += j * dur
-            rest -= dur
+        if a == 0.0 and v == goal:
+            # At rest on the goal (standstill, or steady at the target speed), where a long
+            # run spends most of its steps: the plan would be empty and the state stays.
+            pass
         else:
-            # the plan ends within this step: land exactly, stay at rest for the remainder
-            v, a = v_end, 0.0
-        if a > a_bound:
-            a = a_bound
-        elif a < -a_bound:
-            a = -a_bound
-        if v < 0.0:
-            v = 0.0
-        self.v, self.a = v, a
+            lim = self.limits
+            a_bound = max(lim.a_max, abs(a))
+            segments, v_end = plan(v, a, goal, lim.a_max, lim.j_max)
+            rest = dt
+            for dur, j in segments:
+                if dur <= 0.0:
+                    continue
+                if dur > rest:
+                    v += a * rest + 0.5 * j * rest * rest
+                    a += j * rest
+                    break
+                v += a * dur + 0.5 * j * dur * dur
+                a += j * dur
+                rest -= dur
+            else:
+                # the plan ends within this step: land exactly, stay at rest for the rest
+                v, a = v_end, 0.0
+            if a > a_bound:
+                a = a_bound
+            elif a < -a_bound:
+                a = -a_bound
+            if v < 0.0:
+                v = 0.0
+            self.v, self.a = v, a
         if self.mode is Mode.STOP and self.standstill:
             self.mode = Mode.IDLE
         return v

@@ -7,7 +7,7 @@ import math
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from plant.scurve import Mode, SCurve, SCurveLimits, braking_speed, profile
+from plant.scurve import Mode, SCurve, SCurveLimits, braking_speed, plan, profile
 
 DT = 0.01
 REL = 1e-9
@@ -99,6 +99,13 @@ def test_stays_exactly_at_target():
         assert sc.step(DT) == 3.3
         assert sc.a == 0.0
         assert sc.mode is Mode.RUN
+
+
+@settings(max_examples=300, deadline=None)
+@given(v=st.floats(0.0, 1e4), a_max=st.floats(1e-3, 1e3), j_max=st.floats(1e-3, 1e4))
+def test_at_rest_on_the_goal_the_plan_is_empty(v, a_max, j_max):
+    """What `step` takes for granted when it skips the plan at rest on its goal."""
+    assert plan(v, 0.0, v, a_max, j_max) == ((), v)
 
 
 def test_zero_target_from_standstill_does_nothing():

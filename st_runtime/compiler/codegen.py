@@ -1755,7 +1755,6 @@ class Generator:
     def call(self, c: A.Call, scope: Scope, indent: Optional[int]) -> Code:
         """A call; as a statement when `indent` is given (then outputs are stored)."""
         callee_sym = self.program.symbol_of(c.callee)
-        t = self.program.types.get(id(c), T.VOID)
         if isinstance(callee_sym, SL.StdFunction):
             code = self._std_call(callee_sym, c, scope)
             if indent is not None:

@@ -19,7 +19,7 @@ import signal
 import threading
 import time
 import traceback
-from functools import lru_cache
+from functools import lru_cache, partial
 from types import CodeType
 from typing import Any, Callable, Iterable, Optional
 
@@ -42,6 +42,12 @@ from .tasks import TaskError, apply_var_config, build_tasks, unpreemptible_pous
 GENERATED_FILE = "<stplc generated>"
 DEFAULT_WATCHDOG_S = 1.0
 
+
+
+# What generated code raises on a fault: its own PlcFaults, and the Python errors of an
+# operation gone wrong (a division by zero, a runaway recursion, an engine bug).
+_ST_FAULTS = (PlcFault, ArithmeticError, RecursionError, TypeError, AttributeError,
+              IndexError, ValueError)
 
 class LoadError(Exception):
     """The program could not be loaded; `diagnostics` says why, `result` has the sources."""
@@ -94,9 +100,9 @@ class Instance:
     def reader(self, name: str) -> Callable[[], Any]:
         """A function that reads variable (or path) `name`, resolved once: what a trace
         column or a monitor calls at every sample."""
-        get = operator.attrgetter(".".join(self._resolve(name)[0]))
-        obj = self._obj
-        return lambda: get(obj)
+        # A partial of the C getter: no Python frame per read (a trace reads every
+        # column at every sample).
+        return partial(operator.attrgetter(".".join(self._resolve(name)[0])), self._obj)
 
     def read(self, name: str) -> Any:
         """The run-time value of variable (or path) `name` (any case)."""
@@ -288,8 +294,10 @@ class Program:
             try:
                 begin_io()
                 for step in steps:
-                    self._guarded(step)
+                    step()
                 end_io()
+            except _ST_FAULTS as exc:
+                raise self._as_fault(exc) from None
             finally:
                 if outermost:
                     watchdog.started = None
@@ -309,16 +317,20 @@ class Program:
     def _guarded(self, fn) -> Any:
         try:
             return fn()
-        except PlcFault as fault:
-            self._locate(fault, fault.__traceback__)
-            raise
-        except ZeroDivisionError as exc:
-            raise self._fault("division by zero", exc) from None
-        except RecursionError as exc:
-            raise self._fault("stack overflow (recursive calls)", exc) from None
-        except (ArithmeticError, TypeError, AttributeError, IndexError, ValueError) as exc:
-            raise self._fault(f"internal error of the engine: {type(exc).__name__}: {exc}",
-                              exc) from None
+        except _ST_FAULTS as exc:
+            raise self._as_fault(exc) from None
+
+    def _as_fault(self, exc: BaseException) -> PlcFault:
+        """The PlcFault, located in the ST source, for an exception the generated code
+        raised (`_ST_FAULTS`): a fault it raised itself, or a Python error it ran into."""
+        if isinstance(exc, PlcFault):
+            self._locate(exc, exc.__traceback__)
+            return exc
+        if isinstance(exc, ZeroDivisionError):
+            return self._fault("division by zero", exc)
+        if isinstance(exc, RecursionError):
+            return self._fault("stack overflow (recursive calls)", exc)
+        return self._fault(f"internal error of the engine: {type(exc).__name__}: {exc}", exc)
 
     def _fault(self, message: str, exc: BaseException) -> PlcFault:
         fault = PlcFault(message)
