@@ -145,12 +145,12 @@ class Machine:
     def plant_step(self, now_ns: int) -> None:
         """Advance the plant to `now_ns` (whole task periods, inputs held), then sample it
         into the input image and the trace."""
-        if self._last_ns is not None:
-            steps = round((now_ns - self._last_ns) / self.dt_ns)
-            if steps == 1:
+        last = self._last_ns
+        if last is not None:
+            if now_ns - last == self.dt_ns:     # the plant task on time: one step
                 self._one_step()
             else:
-                for _ in range(max(0, steps)):
+                for _ in range(max(0, round((now_ns - last) / self.dt_ns))):
                     self._one_step()
         self._last_ns = now_ns
         if self.trace is not None:

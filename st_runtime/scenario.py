@@ -997,7 +997,8 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
     scans: dict[str, list[tuple[int, int]]] = {name: [] for name in scan_tasks}  # (t, exec)
 
     times: list[float] = []
-    values: dict[str, list[float]] = {name: [] for name, _ in binding.columns}
+    # The values as read (BOOL, integers, REAL), made floats once after the run.
+    values: dict[str, list[Any]] = {name: [] for name, _ in binding.columns}
     columns = [(read, values[name].append) for name, read in binding.columns]
     pending = list(zip(scenario.actions, binding.writes))
     ramps: list[dict[str, Any]] = []
@@ -1029,8 +1030,7 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
         stamp = now + sample - plant_ns     # the latest plant step of this sample step
         times.append(stamp / 1e9)
         for read, append in columns:
-            value = read()
-            append(value if value.__class__ is float else _float(value))
+            append(read())
         for name, task in scan_tasks.items():
             new = task.stats.cycles - seen_cycles[name]
             seen_cycles[name] = task.stats.cycles
@@ -1041,6 +1041,8 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
         if observer is not None:
             observer(now, step)
     host_s = time.perf_counter() - started
+    for name, column in values.items():
+        values[name] = _floats(column)
 
     failures: list[Failure] = []
     arrays: dict[str, np.ndarray] = {}      # each checked signal's samples, made once
@@ -1244,6 +1246,14 @@ def _write_trace(scenario: Scenario, trace_dir: Optional[str | Path], times: lis
 
 
 # ==================================================================== formatting
+
+def _floats(column: list[Any]) -> list[float]:
+    """A column of sampled values as floats (see `_float`)."""
+    try:
+        return list(map(float, column))
+    except (TypeError, ValueError):
+        return [_float(value) for value in column]
+
 
 def _float(value: Any) -> float:
     if isinstance(value, bool):

@@ -10,6 +10,8 @@ from ..runtime.image import FieldImage
 from .channel import Channel, PlantValues, as_finite, as_int, check_dt, integer_type
 from .scaling import LinearScale
 
+_floor = math.floor    # bound once: every A/D converts at every plant step
+
 
 class AnalogInput(Channel):
     """An analog input card: engineering value (SI units) → raw counts at an %I word.
@@ -96,7 +98,8 @@ class AnalogInput(Channel):
     def raw_for(self, value: float) -> int:
         """The raw value the converter gives for an engineering value (no filter, no
         noise): scaled, quantised and clamped. NaN raises ValueError."""
-        value = float(value)
+        if value.__class__ is not float:
+            value = float(value)
         if value != value:
             # A converter has no reading for NaN; from the plant it is a bug to report.
             raise ValueError(f"{self.where}: cannot convert: the engineering value is NaN")
@@ -106,9 +109,9 @@ class AnalogInput(Channel):
         share = (value - eng_min) / eng_span
         share = 0.0 if share < 0.0 else 1.0 if share > 1.0 else share
         if self.levels is None:
-            raw = raw_min + math.floor(share * span + 0.5)
+            raw = raw_min + _floor(share * span + 0.5)
         else:
-            code = math.floor(share * self.levels + 0.5)
+            code = _floor(share * self.levels + 0.5)
             # code * span / levels rounded half up, in exact integer arithmetic.
             raw = raw_min + (2 * code * span + self.levels) // (2 * self.levels)
         return low if raw < low else high if raw > high else raw

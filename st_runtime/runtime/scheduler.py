@@ -459,10 +459,18 @@ class Scheduler:
             cpu.nested_ns[-1] += exec_ns      # the scan this one preempted loses that time
         task.stats.record(exec_ns, _perf_counter_ns() - host_start, start - due,
                           exec_ns - nested)
-        self._next_due(task, due, end)
-        if task.watchdog_ns is not None:
+        following = due + task.interval_ns if task.interval_ns is not None else None
+        if following is not None and end <= following and task.trigger is None:
+            task.next_due = following      # the common case of _next_due, written out
+        else:
+            self._next_due(task, due, end)
+        if task.watchdog_ns is not None and (exec_ns > task.watchdog_ns or
+                                             task._too_long_in_a_row):
             self._check_watchdog(task, exec_ns)
-        self._update_due(cpu.running[-1].priority if cpu.running else INFINITY)
+        if cpu.running:
+            self._update_due(cpu.running[-1].priority)
+        else:
+            cpu.due = INFINITY   # no scan to preempt; the next one sets the due time it runs under
 
     def _next_due(self, task: Task, due: float, end: float) -> None:
         if task.trigger is not None:
