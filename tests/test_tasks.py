@@ -269,6 +269,61 @@ END_RESOURCE END_CONFIGURATION
     assert task.stats.exec_ns == [2_005_000] * 5
 
 
+def _straight_runs(lengths: list[int]) -> str:
+    """A main program of straight-line runs of these lengths, separated by IFs, each
+    statement recording the interrupt count it sees."""
+    total = sum(lengths)
+    lines, k = [], 0
+    for length in lengths:
+        for _ in range(length):
+            k += 1
+            lines.append(f"seen[{k}] := ticks + LIMIT(0, k, 3);")
+        lines.append("IF k > 100 THEN k := 0; END_IF")
+    return f"""
+VAR_GLOBAL ticks : DINT; END_VAR
+PROGRAM Tick ticks := ticks + 1; END_PROGRAM
+PROGRAM Runs VAR seen : ARRAY[1..{total}] OF DINT; k : DINT; scans : DINT; END_VAR
+{chr(10).join(lines)}
+k := k + 1;
+scans := scans + 1;
+END_PROGRAM
+CONFIGURATION C RESOURCE R ON PLC
+  TASK Fast (INTERVAL := T#1ms, PRIORITY := 0);
+  PROGRAM I WITH Fast : Tick;
+  PROGRAM M : Runs;
+END_RESOURCE END_CONFIGURATION
+"""
+
+
+def test_straight_line_runs_accounted_at_once_are_preempted_where_each_statement_would_be(
+        tmp_path, monkeypatch):
+    """A run of statements that call no accounted code is checked once when no interrupt
+    can fall due inside it; when one can, it runs checked statement by statement. The
+    interrupts land exactly where per-statement checks put them, over many phases of
+    the 1 ms interrupt against the main scan (including runs that end at the due time)."""
+    from st_runtime.compiler import codegen
+
+    text = _straight_runs([7, 13, 1, 29, 2, 50])
+    profile = CostProfile("runs", statement_ns=500, call_ns=250, io_ns=0, scan_overhead_ns=0)
+
+    def observed(name: str):
+        prog = make(tmp_path, text, name, profile)
+        sched = prog.run_tasks(200_000_000)
+        runs = prog.instance("M")
+        tick, main = sched.tasks
+        return prog.module.source, (
+            list(runs.read("seen")), runs.read("scans"),
+            tick.stats.cycles, tick.stats.jitter_max_ns, main.stats.exec_ns, main.stats.cycles)
+
+    folded_source, folded = observed("folded.st")
+    monkeypatch.setattr(codegen.Generator, "_straight_run", lambda self, stmts, i: 0)
+    checked_source, checked = observed("checked.st")
+    assert "if CPU.t + 5250 < CPU.due:" in folded_source     # the run of 7, 750 ns each
+    assert "if CPU.t +" not in checked_source
+    assert folded == checked
+    assert folded[3] > 0     # interrupts did start late: some fell due inside the runs
+
+
 @pytest.mark.parametrize("fold_every", [1, 16, 4096])
 def test_scan_statistics_are_the_same_however_they_are_batched(fold_every):
     """Count, min, max, mean, p99 and the recent values of the task statistics do not

@@ -775,10 +775,12 @@ class Generator:
     # ---------------------------------------------------------------- statements
 
     def _statements(self, stmts: tuple, scope: Scope, indent: int, allow_empty: bool = True,
-                    tail: Optional[str] = None, accounted_all: bool = False) -> None:
+                    tail: Optional[str] = None, accounted_all: bool = False,
+                    fold_runs: bool = True) -> None:
         outer_temps = dict(scope.instance_temps)
         try:
-            self._statement_list(stmts, scope, indent, allow_empty, tail, accounted_all)
+            self._statement_list(stmts, scope, indent, allow_empty, tail, accounted_all,
+                                 fold_runs)
         finally:
             # A lookup made in this block does not hold after it (the block may not have
             # run); one it invalidated stays invalid.
@@ -786,28 +788,75 @@ class Generator:
                                     if text in scope.instance_temps}
 
     def _statement_list(self, stmts: tuple, scope: Scope, indent: int, allow_empty: bool,
-                        tail: Optional[str], accounted_all: bool) -> None:
+                        tail: Optional[str], accounted_all: bool, fold_runs: bool) -> None:
         before = len(self.lines)
         # Statements whose cost an earlier line already added (all of them when the
         # enclosing loop accounted its whole run in advance).
         accounted = len(stmts) if accounted_all else 0
-        for i, s in enumerate(stmts):
-            if accounted == 0 and self.timing == "virtual" and self._pou_name in self.unpreemptible:
-                # Nothing preempts this code: one cost line for a run of straight-line
-                # statements instead of one per statement.
-                run = 0
-                while i + run < len(stmts) and isinstance(stmts[i + run], (A.Assign, A.CallStmt)):
-                    run += 1
-                if run > 1:
-                    total = sum(self._statement_cost(x) for x in stmts[i:i + run])
+        i = 0
+        while i < len(stmts):
+            s = stmts[i]
+            run = self._straight_run(stmts, i) if accounted == 0 and fold_runs else 0
+            if run > 1:
+                total = sum(self._statement_cost(x) for x in stmts[i:i + run])
+                if self._pou_name in self.unpreemptible:
+                    # Nothing preempts this code: one cost line for the run.
                     self.emit(indent, f"CPU.t += {total}", s.span)
                     accounted = run
+                else:
+                    self._checked_run(stmts[i:i + run], total, scope, indent)
+                    i += run
+                    continue
             self._statement(s, scope, indent, accounted=accounted > 0)
             accounted = max(0, accounted - 1)
+            i += 1
         if tail is not None:
             self.emit(indent, tail)
         elif len(self.lines) == before:
             self.emit(indent, "pass")
+
+    def _straight_run(self, stmts: tuple, i: int) -> int:
+        """How many statements from `stmts[i]` on form a run of assignments and calls
+        whose cost can be accounted at once (virtual time only): in code nothing
+        preempts, any; in preemptible code, those that run no accounted code (no call of
+        a user POU, no property), so that the run's cost is known before it starts."""
+        if self.timing != "virtual":
+            return 0
+        preemptible = self._pou_name not in self.unpreemptible
+        run = 0
+        while i + run < len(stmts) and isinstance(stmts[i + run], (A.Assign, A.CallStmt)) \
+                and not (preemptible and self._runs_accounted_code(stmts[i + run])):
+            run += 1
+        return run
+
+    def _checked_run(self, run: tuple, total: int, scope: Scope, indent: int) -> None:
+        """A run of straight-line statements in preemptible code: when no interrupt can
+        fall due before the run's end, its cost is added once and it runs without the
+        per-statement checks; otherwise it runs checked at every statement, as any code
+        does. Both are exactly the per-statement accounting (costs are never negative,
+        and nothing in the run changes the due time), the first at a fraction of its
+        cost; the price is the run's code twice."""
+        self.emit(indent, f"if CPU.t + {total} < CPU.due:", run[0].span)
+        self.emit(indent + 1, f"CPU.t += {total}")
+        self._statements(run, scope, indent + 1, accounted_all=True)
+        self.emit(indent, "else:")
+        self._statements(run, scope, indent + 1, fold_runs=False)
+
+    def _runs_accounted_code(self, s: A.Stmt) -> bool:
+        """Whether statement `s` calls code that accounts its own cost: a user FUNCTION,
+        FB, method or property (standard functions, conversions and standard FBs do not)."""
+        for node in _walk((s,)):
+            if isinstance(node, A.Call):
+                callee = self.program.symbol_of(node.callee)
+                if isinstance(callee, (SL.StdFunction, Conversion)):
+                    continue
+                instance = self._instance_called(node)
+                if instance is None or not instance.pou.standard:
+                    return True
+            elif isinstance(node, (A.Name, A.Member)) and \
+                    isinstance(self.program.symbol_of(node), PropertySymbol):
+                return True
+        return False
 
     def _statement(self, s: A.Stmt, scope: Scope, indent: int, accounted: bool = False) -> None:
         if scope.instance_temps:
@@ -1173,12 +1222,10 @@ class Generator:
         callee = self.program.symbol_of(call.callee)
         if isinstance(callee, (SL.StdFunction, Conversion)):
             return getattr(callee, "name", "") not in ("ADR", "REF")
-        called = self.program.types.get(id(call.callee))
-        instance = T.strip(called) if called is not None and not isinstance(callee, PouSymbol) \
-            else None
-        if isinstance(instance, T.PouInstanceType) and instance.pou.standard:
+        instance = self._instance_called(call)
+        if instance is not None and instance.pou.standard:
             return True
-        user_fb = isinstance(instance, T.PouInstanceType) and instance.pou.kind == "FUNCTION_BLOCK"
+        user_fb = instance is not None and instance.pou.kind == "FUNCTION_BLOCK"
         function = isinstance(callee, PouSymbol) and callee.kind == "FUNCTION"
         if not (user_fb or function) or not self._program_keeps_addresses_private():
             return False
@@ -1187,6 +1234,15 @@ class Generator:
             if param is None or _by_reference(param):
                 return False
         return True
+
+    def _instance_called(self, call: A.Call) -> Optional[T.PouInstanceType]:
+        """The type of the FB instance `call` calls (`timer(...)`, `stations[k](...)`),
+        or None for a call of a FUNCTION, method or standard function."""
+        if isinstance(self.program.symbol_of(call.callee), PouSymbol):
+            return None
+        called = self.program.types.get(id(call.callee))
+        instance = T.strip(called) if called is not None else None
+        return instance if isinstance(instance, T.PouInstanceType) else None
 
     def _program_keeps_addresses_private(self) -> bool:
         """Whether the POU being generated is a PROGRAM none of whose code takes an
