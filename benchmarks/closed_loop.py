@@ -18,7 +18,8 @@ For each it prints the build time (parse, check, compile, machine; the first bui
 the process, with the imports it triggers: later builds find the program cached), the
 run time (median), the real-time factor of the run (virtual seconds per wall second,
 and with the build) and the ratio run / hand-written loop (targets: >= 1000x real time,
-ratio <= 3).
+ratio <= 3); and, for its fastest run, where a plant step's time goes: each task's
+scans, measured by the scheduler's own statistics, and the rest.
 """
 
 from __future__ import annotations
@@ -46,8 +47,9 @@ DT = 0.01
 N = 5
 
 
-def stplc_run(project: str) -> tuple[float, float, float]:
-    """(build s, run s, virtual s) of a project's scenario through the scenario runner."""
+def stplc_run(project: str) -> tuple[float, float, float, dict[str, float]]:
+    """(build s, run s, virtual s, host s per task) of a project's scenario through the
+    scenario runner."""
     from st_runtime.scenario import prepare_scenario, run_bound
 
     scenario, project_dir = PROJECTS[project]
@@ -58,7 +60,20 @@ def stplc_run(project: str) -> tuple[float, float, float]:
     ran = time.perf_counter()
     if not result.passed:
         raise SystemExit(f"the {project} scenario failed: {result.failures[0]}")
-    return built - started, ran - built, result.duration_s
+    tasks = prepared[1].machine.program.scheduler.tasks
+    return built - started, ran - built, result.duration_s, \
+        {task.name: task.stats.host.total / 1e9 for task in tasks}
+
+
+def breakdown(run_s: float, virtual_s: float, tasks: dict[str, float]) -> str:
+    """Where a plant step's host time goes: each task's scans (the plant task's include
+    the plant step; a scan's time includes the scans that preempted it) and the rest,
+    the scheduler's dispatch and the scenario's sampling."""
+    steps = virtual_s / DT
+    parts = [f"{name} {seconds / steps * 1e6:.1f}" for name, seconds in tasks.items()]
+    rest = run_s - sum(tasks.values())
+    return ", ".join(parts + [f"dispatch and sampling {rest / steps * 1e6:.1f}"]) + \
+        f" us a plant step (of {run_s / steps * 1e6:.1f})"
 
 
 def hand_written(duration_s: float) -> tuple[float, float]:
@@ -116,11 +131,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--summary-json", metavar="PATH")
     args = ap.parse_args(argv)
     measured: dict[str, list[tuple[float, float]]] = {name: [] for name in PROJECTS}
+    task_hosts: dict[str, list[tuple[float, dict[str, float]]]] = {name: [] for name in PROJECTS}
     hand_walls, virtual = [], 0.0
     for _ in range(args.repeat):
         for name in PROJECTS:
-            build, run, virtual = stplc_run(name)
+            build, run, virtual, hosts = stplc_run(name)
             measured[name].append((build, run))
+            task_hosts[name].append((run, hosts))
         hand_walls.append(hand_written(virtual)[0])
         print("   ".join(f"{name}: build {b:5.3f} s run {r:5.3f} s"
                          for name, [*_, (b, r)] in measured.items())
@@ -135,6 +152,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"  {name:14s} build {build:5.3f} s, run {run:5.3f} s: {virtual / run:,.0f}x real "
               f"time ({virtual / (build + run):,.0f}x with the build), run / hand-written "
               f"{run / hand:.2f}")
+        fastest, hosts = min(task_hosts[name], key=lambda pair: pair[0])
+        print(f"  {'':14s} fastest run: {breakdown(fastest, virtual, hosts)}")
         label = "winder production run" if name == "winder" else "like-for-like PI project"
         rows += [Row("closed loop", f"real-time factor ({label})", virtual / run, "x",
                      ">= 1000", f"{virtual / (build + run):,.0f}x with the build"),

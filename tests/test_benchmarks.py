@@ -48,3 +48,6 @@ def test_the_closed_loop_runs_both_projects_beside_the_hand_written_loop(tmp_pat
                        "real-time factor (like-for-like PI project)",
                        "like-for-like PI project / hand-written loop"]
     assert all(row.value > 0 for row in read_rows(str(summary)))
+    # Each project's plant step, split by the scheduler's statistics.
+    assert "Interrupt" in done.stdout and "Control" in done.stdout and "MainTask" in done.stdout
+    assert done.stdout.count("dispatch and sampling") == 2

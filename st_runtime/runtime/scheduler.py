@@ -389,7 +389,9 @@ class Scheduler:
         if not self.realtime:
             self.cpu.t = max(self.cpu.t, end)
         self.position_ns = end
-        self._wall_end_ns = time.perf_counter_ns()
+        # For the pace of the next run (a virtual one has none: the next paced run then
+        # takes a new time base, as after a pause).
+        self._wall_end_ns = time.perf_counter_ns() if paced else None
 
     def run_due(self, below_priority: float) -> None:
         """Run the due tasks of higher priority (lower number) than `below_priority`."""
