@@ -109,6 +109,11 @@ def _is_real(t: T.Type) -> bool:
     return isinstance(s, (T.RealLiteralType,)) or (isinstance(s, T.Elementary) and s.category == "real")
 
 
+def _is_integer(t: Optional[T.Type]) -> bool:
+    """A signed or unsigned integer type (not a bit string, TIME or enum)."""
+    return isinstance(t, T.Elementary) and t.category in ("signed", "unsigned")
+
+
 def _is_aggregate(t: T.Type) -> bool:
     """Structs, arrays and FB instances: values held as mutable Python objects."""
     return isinstance(T.strip(t), (T.StructType, T.ArrayType, T.PouInstanceType))
@@ -2124,6 +2129,11 @@ class Generator:
         arg = c.args[0].value
         value = self.expr(arg, scope)
         source = T.strip(self.program.type_of(arg))
+        declared = T.strip(conv.source) if conv.source is not None else None
+        if _is_integer(declared) and (_is_integer(source) or isinstance(source, T.IntLiteralType)):
+            # An integer argument is widened to the conversion's own input type, as a store
+            # into it: DINT_TO_REAL(a - b) of two INTs converts the 32-bit difference.
+            source = declared
         target = T.strip(conv.target)
         source_name = _type_name(T.concrete(source)) if not isinstance(source, T.EnumType) else "DINT"
         target_name = _type_name(target)
@@ -2137,7 +2147,12 @@ class Generator:
             return Code(_wrap_text(f"rt__truncate({value.text})", width, signed), _magnitude(target))
         if source_name == target_name:
             return value
+        # Bits of the magnitude of the value converted: its source type's, or fewer when
+        # the argument's arithmetic says so (INT - INT needs 17).
+        magnitude = _magnitude(source)
         if _int_bits(source) is not None and isinstance(source, T.Elementary):
+            if value.pending is None:
+                magnitude = min(magnitude, value.bits)
             # The conversion takes a value of its source type: wrap a wider intermediate.
             value = Code(self.coerce(value, source, source), value.bits, nonneg=value.nonneg)
         folded = _folded_conversion(value.text, T.concrete(source), target, source_name,
@@ -2148,8 +2163,8 @@ class Generator:
             target.bits == 32
         if isinstance(target, T.Elementary) and target.category == "real" and \
                 isinstance(source, T.Elementary) and source.is_integral and \
-                _magnitude(source) <= (24 if to_single else 53):
-            # Every value of the source is exact in the target: nothing to round.
+                magnitude <= (24 if to_single else 53):
+            # Every value the argument can have is exact in the target: nothing to round.
             return Code(f"b__float({value.text})", 0, single=to_single)
         fn = self.helper(f"cv__{source_name}_{target_name}",
                          f"SF.conversion({source_name!r}, {target_name!r})")

@@ -1,7 +1,8 @@
-// Tests conversions and REAL arithmetic of constants, which the compiler computes at
-// compile time with the run time's own converters: the results must be those of the
-// same code run at run time (the variables' twins `v_...`). A REAL intermediate is a
-// double (0.1 + 0.2 is 0.30000000000000004 in an LREAL), rounded once at the REAL store.
+// Tests conversions: of constants and REAL arithmetic of literals, which the compiler
+// computes at compile time with the run time's own converters (the results must be
+// those of the same code run at run time: the variables' twins `v_...`). A REAL
+// intermediate is a double (0.1 + 0.2 is 0.30000000000000004 in an LREAL), rounded
+// once at the REAL store.
 // Integer to REAL: values beyond 2**24 round to nearest even, once.
 // expect: Main.period = 0.05000000074505806
 // expect: Main.period_l = 0.05
@@ -20,6 +21,11 @@
 // expect: Main.v_narrowed = 44
 // expect: Main.ms = 1000
 // expect: Main.back = -5
+// An integer argument is widened to the conversion's input type as a store into it: the
+// difference of two INTs is a DINT's 65535 for DINT_TO_REAL, an INT's -1 for INT_TO_REAL.
+// expect: Main.widened = 65535.0
+// expect: Main.narrow_input = -1.0
+// expect: Main.sum_rounded = 16777220.0
 PROGRAM Main
 VAR CONSTANT
     CYCLE : TIME := T#50ms;
@@ -47,6 +53,11 @@ VAR
     word_max : UINT := 65535;
     sint_min : SINT := -128;
     three_hundred : INT := 300;
+    a : INT := 32767;
+    b : INT := -32768;
+    widened : REAL;
+    narrow_input : REAL;
+    sum_rounded : REAL;
 END_VAR
     period := TIME_TO_REAL(CYCLE) / 1000.0;
     period_l := TIME_TO_LREAL(CYCLE) / 1000.0;
@@ -65,4 +76,7 @@ END_VAR
     v_narrowed := INT_TO_SINT(three_hundred);
     ms := TIME_TO_DINT(T#1s);
     back := -REAL_TO_INT(5.0);
+    widened := DINT_TO_REAL(a - b);
+    narrow_input := INT_TO_REAL(a - b);
+    sum_rounded := DINT_TO_REAL(big + 2);
 END_PROGRAM
