@@ -122,6 +122,12 @@ class Mode(str, Enum):
     ESTOP = "estop"
 
 
+# The modes as module constants: reading an Enum member off its class costs about 0.1 µs
+# in CPython 3.11, and a step compares the mode several times (the S-curve steps at every
+# plant step).
+_IDLE, _RUN, _STOP, _ESTOP = Mode.IDLE, Mode.RUN, Mode.STOP, Mode.ESTOP
+
+
 def braking_speed(v: float, a: float, j_max: float) -> float:
     """The speed reached if the acceleration ``a`` is brought to zero now at jerk ``j_max``."""
     return v + a * abs(a) / (2.0 * j_max)
@@ -200,7 +206,7 @@ class SCurve:
         """Back to standstill, idle, estop latch cleared (commands are kept)."""
         self.v = 0.0
         self.a = 0.0
-        self.mode = Mode.IDLE
+        self.mode = _IDLE
         self._latched = False
 
     def command(self, run: bool, target: float, estop: bool) -> None:
@@ -221,49 +227,51 @@ class SCurve:
     @property
     def limits(self) -> SCurveLimits:
         """The limits of the current mode (run, or stop for STOP/IDLE, or estop)."""
-        if self.mode is Mode.RUN:
+        if self.mode is _RUN:
             return self.run_limits
-        if self.mode is Mode.ESTOP:
+        if self.mode is _ESTOP:
             return self.estop_limits
         return self.stop_limits
 
     @property
     def goal(self) -> float:
         """The speed the current mode is heading for."""
-        if self.mode is Mode.RUN:
+        if self.mode is _RUN:
             return self._clamped_target()
         return 0.0
 
     def _clamped_target(self) -> float:
         t = self.target
-        if math.isnan(t):
+        if t != t:
             raise ValueError("S-curve target is NaN")
-        return min(max(t, 0.0), self.run_limits.v_max)
+        # min(max(t, 0.0), v_max) written out (it runs at every plant step)
+        v_max = self.run_limits.v_max
+        return 0.0 if 0.0 > t else v_max if v_max < t else t
 
     def _update_mode(self) -> None:
         if self.estop:
             self._latched = True
-            self.mode = Mode.ESTOP
+            self.mode = _ESTOP
             return
         if self._latched:
             if self.standstill and not self.run:
                 self._latched = False
             else:
-                self.mode = Mode.ESTOP
+                self.mode = _ESTOP
                 return
         if self.run:
-            self.mode = Mode.RUN
+            self.mode = _RUN
         elif self.standstill:
-            self.mode = Mode.IDLE
+            self.mode = _IDLE
         else:
-            self.mode = Mode.STOP
+            self.mode = _STOP
 
     def step(self, dt: float) -> float:
         """Advance by ``dt`` seconds with the present commands; returns the new ``v``."""
         if not dt > 0.0:
             raise ValueError(f"dt must be positive, got {dt!r}")
         self._update_mode()
-        goal = self.goal
+        goal = self._clamped_target() if self.mode is _RUN else 0.0    # self.goal
         v, a = self.v, self.a
         if a == 0.0 and v == goal:
             # At rest on the goal (standstill, or steady at the target speed), where a long
@@ -294,8 +302,8 @@ class SCurve:
             if v < 0.0:
                 v = 0.0
             self.v, self.a = v, a
-        if self.mode is Mode.STOP and self.standstill:
-            self.mode = Mode.IDLE
+        if self.mode is _STOP and self.standstill:
+            self.mode = _IDLE
         return v
 
 
