@@ -2204,13 +2204,14 @@ def _folded_conversion(text: str, source: T.Type, target: T.Type, source_name: s
     if not (isinstance(source, T.Elementary) and isinstance(target, T.Elementary)
             and source.category in _FOLDABLE and target.category in _FOLDABLE):
         return None
-    literal = _number_literal(text)
+    literal: Any = _number_literal(text)
     if literal is None:
         return None
     if source.category != "real":
-        if not literal.is_integer():
+        digits = text.strip("()")
+        if not _INTEGER.fullmatch(digits):
             return None
-        literal = int(literal)
+        literal = int(digits)     # exactly: a LINT beyond 2**53 is no float
     from .stdlib.functions import conversion
 
     try:
@@ -2227,6 +2228,7 @@ def _folded_conversion(text: str, source: T.Type, target: T.Type, source_name: s
     return Code(shown, max(1, abs(value).bit_length()), simple=True, nonneg=value >= 0)
 
 
+_INTEGER = re.compile(r"-?\d+")
 _NUMBER = re.compile(r"\(?-?(?:\d+\.?\d*(?:e[+-]?\d+)?|\.\d+(?:e[+-]?\d+)?)\)?", re.IGNORECASE)
 
 

@@ -23,6 +23,10 @@
 // expect: Main.back = -5
 // An integer argument is widened to the conversion's input type as a store into it: the
 // difference of two INTs is a DINT's 65535 for DINT_TO_REAL, an INT's -1 for INT_TO_REAL.
+// Integer literals beyond 2**53 fold exactly (not through a double).
+// expect: Main.u_max = 4294967295
+// expect: Main.v_u_max = 4294967295
+// expect: Main.beyond_53 = 9007199254740992.0
 // expect: Main.widened = 65535.0
 // expect: Main.narrow_input = -1.0
 // expect: Main.sum_rounded = 16777220.0
@@ -58,6 +62,10 @@ VAR
     widened : REAL;
     narrow_input : REAL;
     sum_rounded : REAL;
+    u_max : UDINT;
+    v_u_max : UDINT;
+    beyond_53 : REAL;
+    ulint_max : ULINT := 18446744073709551615;
 END_VAR
     period := TIME_TO_REAL(CYCLE) / 1000.0;
     period_l := TIME_TO_LREAL(CYCLE) / 1000.0;
@@ -76,6 +84,9 @@ END_VAR
     v_narrowed := INT_TO_SINT(three_hundred);
     ms := TIME_TO_DINT(T#1s);
     back := -REAL_TO_INT(5.0);
+    u_max := ULINT_TO_UDINT(18446744073709551615);
+    v_u_max := ULINT_TO_UDINT(ulint_max);
+    beyond_53 := LINT_TO_REAL(9007199254740993);
     widened := DINT_TO_REAL(a - b);
     narrow_input := INT_TO_REAL(a - b);
     sum_rounded := DINT_TO_REAL(big + 2);
