@@ -122,6 +122,7 @@ import numpy as np
 from .frontend.literals import LiteralError, duration_ns
 from .runtime.faults import PlcFault
 from .runtime.image import SIZE_TYPES, parse_address
+from .runtime.program import VariableReader
 from .semantics import types as T
 
 
@@ -997,9 +998,11 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
     scans: dict[str, list[tuple[int, int]]] = {name: [] for name in scan_tasks}  # (t, exec)
 
     times: list[float] = []
-    # The values as read (BOOL, integers, REAL), made floats once after the run.
-    values: dict[str, list[Any]] = {name: [] for name, _ in binding.columns}
-    columns = [(read, values[name].append) for name, read in binding.columns]
+    # The values as read (BOOL, integers, REAL), made floats once after the run; the
+    # variables of one instance are read together, a tuple of them per sample.
+    groups = _column_groups(binding.columns)
+    read_values: list[list[Any]] = [[] for _ in groups]
+    columns = [(read, samples.append) for (read, _), samples in zip(groups, read_values)]
     pending = list(zip(scenario.actions, binding.writes))
     ramps: list[dict[str, Any]] = []
     fault: Optional[PlcFault] = None
@@ -1041,8 +1044,7 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
         if observer is not None:
             observer(now, step)
     host_s = time.perf_counter() - started
-    for name, column in values.items():
-        values[name] = _floats(column)
+    values = _column_values(binding.columns, groups, read_values)
 
     failures: list[Failure] = []
     arrays: dict[str, np.ndarray] = {}      # each checked signal's samples, made once
@@ -1246,6 +1248,47 @@ def _write_trace(scenario: Scenario, trace_dir: Optional[str | Path], times: lis
 
 
 # ==================================================================== formatting
+
+def _column_groups(columns: list[tuple[str, Callable[[], Any]]]
+                   ) -> list[tuple[Callable[[], Any], list[str]]]:
+    """The sampled columns as (reader, names): the variables of one holder (a program
+    instance, the globals) read by one call giving a tuple of them; each other column
+    alone, its reader giving its value."""
+    by_holder: dict[int, tuple[list[str], list[VariableReader]]] = {}
+    groups: list[Any] = []
+    for name, read in columns:
+        if isinstance(read, VariableReader):
+            known = by_holder.get(id(read.holder))
+            if known is not None:
+                known[0].append(name)
+                known[1].append(read)
+                continue
+            by_holder[id(read.holder)] = entry = ([name], [read])
+            groups.append(entry)
+        else:
+            groups.append(([name], read))
+    out = []
+    for names, how in groups:
+        if isinstance(how, list):
+            how = how[0] if len(how) == 1 else VariableReader.combined(how)
+        out.append((how, names))
+    return out
+
+
+def _column_values(columns: list[tuple[str, Callable[[], Any]]],
+                   groups: list[tuple[Callable[[], Any], list[str]]],
+                   read_values: list[list[Any]]) -> dict[str, list[float]]:
+    """Each column's samples as floats, in the columns' order, from what each group of
+    `_column_groups` read (a value per sample, or a tuple for a group of several)."""
+    found: dict[str, list[float]] = {}
+    for (_, names), samples in zip(groups, read_values):
+        if len(names) == 1:
+            found[names[0]] = _floats(samples)
+        else:
+            for name, column in zip(names, zip(*samples) if samples else [()] * len(names)):
+                found[name] = _floats(list(column))
+    return {name: found[name] for name, _ in columns}
+
 
 def _floats(column: list[Any]) -> list[float]:
     """A column of sampled values as floats (see `_float`)."""

@@ -136,6 +136,46 @@ def test_settles_eventually_and_max_step_say_where_they_failed():
                                   "(worst 3.5 at t = 0.05 s)")
 
 
+def test_columns_of_one_instance_read_together_give_what_each_read_alone_gives(
+        tmp_path, monkeypatch):
+    """The variables of one instance are sampled by one call; the samples, their order
+    and the columns' order are those of reading each column by itself."""
+    import st_runtime.scenario as scenario
+
+    path = write(tmp_path, """
+[scenario]
+name = "mixed columns"
+duration = "T#3s"
+record = ["GLOBALS.hmiTension", "plant.t1", "Regulator.control.tensionPI.out",
+          "GLOBALS.hmiMachineState", "eng.%IW0", "Regulator.aiTensionRaw", "GLOBALS.gDriveEnable"]
+
+[[action]]
+at = "T#0s"
+set = { "%IX8.0" = true, "%IX8.2" = true }
+
+[[action]]
+at = "T#1s"
+set = { "GLOBALS.hmiRun" = true }
+
+[[expect]]
+kind = "no_fault"
+""")
+    columns = scenario.prepare_scenario(path, WINDER)[1].columns
+    # GLOBALS' three, plant.t1, Regulator's two, eng.%IW0
+    assert [names for _, names in scenario._column_groups(columns)] == [
+        ["GLOBALS.hmiTension", "GLOBALS.hmiMachineState", "GLOBALS.gDriveEnable"], ["plant.t1"],
+        ["Regulator.control.tensionPI.out", "Regulator.aiTensionRaw"], ["eng.%IW0"]]
+    together = run_scenario(path, project_dir=WINDER)
+    monkeypatch.setattr(scenario, "_column_groups",
+                        lambda columns: [(read, [name]) for name, read in columns])
+    alone = run_scenario(path, project_dir=WINDER)
+    assert list(together.samples) == list(alone.samples)
+    assert list(together.samples)[:3] == ["GLOBALS.hmiTension", "plant.t1",
+                                          "Regulator.control.tensionPI.out"]
+    assert together.samples == alone.samples and together.times == alone.times
+    assert set(together.samples["GLOBALS.gDriveEnable"]) == {1.0}   # a BOOL, as a float
+
+
 def test_every_violated_expectation_is_reported_with_its_time_and_value(tmp_path):
     path = write(tmp_path, VIOLATED)
     result = run_scenario(path, project_dir=WINDER, trace_dir=tmp_path / "out")

@@ -58,6 +58,24 @@ class LoadError(Exception):
         self.diagnostics = result.diagnostics
 
 
+class VariableReader(partial):
+    """`reader()` reads the variable at attribute path `path` of `holder`: a partial of
+    the C attrgetter, so no Python frame per read (a trace reads every column at every
+    sample); `combined` reads several of one holder in one call."""
+
+    def __new__(cls, holder: Any, path: str) -> "VariableReader":
+        reader = super().__new__(cls, operator.attrgetter(path), holder)
+        reader.holder, reader.path = holder, path
+        return reader
+
+    @staticmethod
+    def combined(readers: list["VariableReader"]) -> Callable[[], tuple]:
+        """One function giving the values of two or more `readers` of one holder as a
+        tuple, in one call."""
+        assert len(readers) > 1 and all(r.holder is readers[0].holder for r in readers)
+        return partial(operator.attrgetter(*(r.path for r in readers)), readers[0].holder)
+
+
 class Instance:
     """A view of one program instance (or of the globals) for reading and writing.
 
@@ -100,9 +118,7 @@ class Instance:
     def reader(self, name: str) -> Callable[[], Any]:
         """A function that reads variable (or path) `name`, resolved once: what a trace
         column or a monitor calls at every sample."""
-        # A partial of the C getter: no Python frame per read (a trace reads every
-        # column at every sample).
-        return partial(operator.attrgetter(".".join(self._resolve(name)[0])), self._obj)
+        return VariableReader(self._obj, ".".join(self._resolve(name)[0]))
 
     def read(self, name: str) -> Any:
         """The run-time value of variable (or path) `name` (any case)."""
