@@ -303,25 +303,28 @@ class Machine:
             self.close()
 
     def advance(self, duration_ns: int, realtime: Optional[bool] = None,
-                speed: Optional[float] = None) -> None:
+                speed: Optional[float] = None, then_ns: int = 0) -> None:
         """Run the tasks (and the plant) for `duration_ns` more, continuing where the
-        previous call ended; the trace stays open (a scenario advances step by step)."""
+        previous call ended; the trace stays open (a scenario advances step by step).
+        `then_ns`: how much longer the calls that follow at once go on; together they
+        run the tasks as one run would (see `Scheduler.run`)."""
         if self.program.timing is not None:
-            self.program.run_tasks(duration_ns, realtime=realtime, speed=speed)
+            self.program.run_tasks(duration_ns, realtime=realtime, speed=speed,
+                                   then_ns=then_ns)
         else:
             cycles = -(-duration_ns // self.program.interval_ns)
             self.program.run(cycles, after_scan=self._after_plain_scan)
 
-    def advancer(self) -> Callable[[int], None]:
-        """`advance` for a caller that runs many short slices inside its own
-        `with program.watchdog` (a scenario's sample steps): the scheduler's run itself
-        in virtual time, without the layers that check the mode and arm the watchdog at
-        every call."""
+    def advancer(self) -> Callable[[int, int], None]:
+        """`advance(duration_ns, then_ns)` for a caller that runs many short slices inside
+        its own `with program.watchdog` (a scenario's sample steps): the scheduler's run
+        itself in virtual time, without the layers that check the mode and arm the
+        watchdog at every call."""
         scheduler = self.program.scheduler
         if self.program.timing is not None and scheduler is not None and \
                 not scheduler.realtime and not scheduler.speed:
             return scheduler.run
-        return self.advance
+        return lambda duration_ns, then_ns: self.advance(duration_ns, then_ns=then_ns)
 
     def close(self) -> None:
         """Flush and close the trace (safe to call twice)."""

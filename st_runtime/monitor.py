@@ -595,7 +595,7 @@ def run_observed(machine: Any, duration_ns: int, observer: Callable[[int, Option
         with machine.program.watchdog:        # armed once, not per slice
             while done < duration_ns:
                 chunk = min(step, duration_ns - done)
-                machine.advance(chunk)
+                machine.advance(chunk, then_ns=duration_ns - done - chunk)   # as one run
                 done += chunk
                 observer(done)
     finally:

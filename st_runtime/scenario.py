@@ -1011,7 +1011,7 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
     now = 0
     step: Optional[str] = None
     steps = scenario.duration_ns // sample + 1
-    for _ in range(steps):
+    for index in range(steps):
         while pending and pending[0][0].at_ns <= now:
             action, writes = pending.pop(0)
             step = action.describe()
@@ -1026,7 +1026,7 @@ def _run(scenario: Scenario, binding: _Binding, sample: int, plant_ns: int,
                 ramp["write"](ramp["start"] + (ramp["to"] - ramp["start"]) * share)
             ramps = [r for r in ramps if now - r["start_ns"] < r["over_ns"]]
         try:
-            advance(sample)
+            advance(sample, (steps - 1 - index) * sample)   # the steps run as one run
         except PlcFault as exc:
             fault, fault_ns = exc, now
             break

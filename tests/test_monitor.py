@@ -153,6 +153,24 @@ def test_pace_keys_step_through_the_paces():
     assert scheduler.speed == PACES[0]
 
 
+def test_the_monitored_run_steps_the_tasks_as_the_plain_run(tmp_path):
+    """The monitor runs in 10 ms refreshes, which end inside the 35 ms main scan of the
+    preemption example: its interrupt runs 100 times a second, as in the plain run."""
+    from st_runtime.machine import Machine
+    from st_runtime.runtime.program import load
+
+    example = str(ROOT / "programs" / "examples" / "preemption.st")
+    plain = load([example], timing="virtual")
+    plain.run_tasks(1_000_000_000)
+    machine = Machine(load([example], timing="virtual"))
+    seen = []
+    run_observed(machine, 1_000_000_000, lambda now, step=None: seen.append(now), 10_000_000)
+    assert len(seen) == 100
+    observed = [[(t.name, t.stats.cycles, t.stats.exec_ns, t.stats.jitter_max_ns)
+                 for t in prog.scheduler.tasks] for prog in (plain, machine.program)]
+    assert observed[0] == observed[1] and observed[0][0][1] == 100
+
+
 def test_own_scan_time_leaves_out_the_preempting_scans(tmp_path):
     """A 20 ms task whose scan (4 ms modelled) is preempted by a 1 ms interrupt: its scan
     time counts the interrupt scans inside it, its own time does not."""

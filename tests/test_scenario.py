@@ -136,6 +136,32 @@ def test_settles_eventually_and_max_step_say_where_they_failed():
                                   "(worst 3.5 at t = 0.05 s)")
 
 
+def test_a_scenario_steps_the_tasks_as_one_run(tmp_path):
+    """The scenario samples every 10 ms, inside the example's 35 ms main scan: the 10 ms
+    interrupt still runs on time, 101 times in the 1.01 s the samples span, with no
+    start jitter, as `stplc run` runs it."""
+    from st_runtime.scenario import prepare_scenario, run_bound
+
+    (tmp_path / "preemption.st").write_text(
+        (ROOT / "programs" / "examples" / "preemption.st").read_text())
+    (tmp_path / "stplc.toml").write_text('[project]\nname = "p"\nsources = ["preemption.st"]\n')
+    path = write(tmp_path, """
+[scenario]
+name = "preempted main scan"
+duration = "T#1s"
+
+[[expect]]
+kind = "eventually"
+signal = "GLOBALS.ticks"
+equals = 101
+""")
+    scenario, binding, *rest = prepare_scenario(path, tmp_path)
+    result = run_bound(scenario, binding, *rest)
+    assert result.passed, result.failures
+    tick = binding.machine.program.scheduler.tasks[0]
+    assert (tick.stats.cycles, tick.stats.jitter_max_ns, tick.stats.overruns) == (101, 0, 0)
+
+
 def test_columns_of_one_instance_read_together_give_what_each_read_alone_gives(
         tmp_path, monkeypatch):
     """The variables of one instance are sampled by one call; the samples, their order

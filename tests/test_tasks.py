@@ -89,6 +89,30 @@ def test_interrupt_preempts_the_main_scan_at_statement_boundaries(tmp_path):
     assert prog.instance("GLOBALS").read("maxSeen") == 4
 
 
+@pytest.mark.parametrize("slice_ms", [10, 7])
+def test_a_run_in_slices_is_the_run_in_one_piece(tmp_path, slice_ms):
+    """A scenario's sample steps and a monitor's refreshes run the tasks in slices; a
+    slice that ends inside the 35 ms main scan must still let the 10 ms interrupt in
+    where it falls due (before, the interrupt waited for the scan: 29 runs a second
+    instead of 100). Every statistic and variable is that of one 1 s run."""
+    whole = make(tmp_path, PREEMPTED, "whole.st")
+    whole.run_tasks(1_000_000_000)
+    sliced = make(tmp_path, PREEMPTED, "sliced.st")
+    done, total = 0, 1_000_000_000
+    while done < total:
+        step = min(slice_ms * 1_000_000, total - done)
+        sliced.run_tasks(step, then_ns=total - done - step)
+        done += step
+
+    def observed(prog):
+        return ([(t.name, t.stats.cycles, t.stats.exec_ns, t.stats.jitter_min_ns,
+                  t.stats.jitter_max_ns, t.stats.overruns) for t in prog.scheduler.tasks],
+                prog.instance("GLOBALS").read("ticks"), prog.instance("GLOBALS").read("maxSeen"))
+
+    assert observed(sliced) == observed(whole)
+    assert sliced.scheduler.tasks[0].stats.cycles == 100
+
+
 def test_a_heavier_interrupt_lengthens_the_main_scan(tmp_path):
     heavy = PREEMPTED.replace("ticks := ticks + 1;", "ticks := ticks + 1;\n" + "ticks := ticks;\n" * 999)
     light_main = make(tmp_path, PREEMPTED).run_tasks(500_000_000).tasks[1]

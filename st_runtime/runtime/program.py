@@ -236,14 +236,16 @@ class Program:
     # ---------------------------------------------------------------- task model
 
     def run_tasks(self, duration_ns: int, realtime: Optional[bool] = None,
-                  speed: Optional[float] = None) -> Scheduler:
+                  speed: Optional[float] = None, then_ns: int = 0) -> Scheduler:
         """Run the CONFIGURATION's tasks for `duration_ns` (virtual time, or paced on the
         wall clock); returns the scheduler, whose tasks hold the scan statistics. The
         program must have been loaded with `timing` ('virtual', or 'wall' for real time).
-        `realtime` and `speed` as in `task_model` (None: as the task model was built)."""
+        `realtime` and `speed` as in `task_model` (None: as the task model was built);
+        `then_ns` how much longer the runs that follow at once go on (see
+        `Scheduler.run`)."""
         scheduler = self.task_model(realtime, speed)
         with self.watchdog:
-            scheduler.run(duration_ns)
+            scheduler.run(duration_ns, then_ns)
         return scheduler
 
     def task_model(self, realtime: Optional[bool] = None,

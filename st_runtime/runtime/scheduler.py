@@ -300,7 +300,9 @@ class Scheduler:
         self.scan_overhead_ns = scan_overhead_ns
         self.cpu = Cpu(self)
         self.origin_ns = time.perf_counter_ns()
-        self.end: float = INFINITY
+        # Tasks due at or after this do not start, not even to preempt a scan in
+        # progress: the end of the run, or of the runs that follow it at once (see run).
+        self.horizon: float = INFINITY
         self.position_ns = 0   # where the previous run ended, in this scheduler's time
         self._wall_end_ns: Optional[int] = None      # when (wall) the previous run ended
         self._anchored_speed: Optional[float] = None  # the speed origin_ns was set for
@@ -320,8 +322,8 @@ class Scheduler:
         return self.cpu.t if not self.realtime else self.cpu.clock()
 
     def _update_due(self, priority: float) -> None:
-        # Tasks due at or after the end of the run do not start (a scan in progress at
-        # the end completes, without further interrupts).
+        # Tasks due at or after the horizon do not start (at the end of the last run, a
+        # scan in progress completes without further interrupts).
         higher = self._higher.get(priority)
         if higher is None:
             higher = self._higher[priority] = [t for t in self.tasks if t.priority < priority]
@@ -329,12 +331,18 @@ class Scheduler:
         for task in higher:
             if task.next_due < due:
                 due = task.next_due
-        self.cpu.due = due if due < self.end else INFINITY
+        self.cpu.due = due if due < self.horizon else INFINITY
 
     # ---------------------------------------------------------------- running
 
-    def run(self, duration_ns: int) -> None:
-        """Run all tasks for `duration_ns` of (virtual or wall) time."""
+    def run(self, duration_ns: int, then_ns: int = 0) -> None:
+        """Run all tasks for `duration_ns` of (virtual or wall) time.
+
+        `then_ns`: how much longer the runs that follow at once go on (a scenario's
+        sample steps, a monitor's refreshes), so that together they behave as one run:
+        a scan still in progress at this run's end is preempted by the tasks that fall
+        due after it, up to the end of them all. There a scan in progress completes
+        without interrupts, and the tasks due then have not started."""
         gc_was_enabled = gc.isenabled()
         # From where the previous run was to end, not from where its last scan ended:
         # a scan that ran past that end must not shift every later run's end (a
@@ -350,7 +358,8 @@ class Scheduler:
             if paused or self.speed != self._anchored_speed:
                 self.origin_ns = wall - int(start / (self.speed or 1.0))
                 self._anchored_speed = self.speed
-        end = self.end = start + int(duration_ns)   # times stay ints (ns)
+        end = start + int(duration_ns)   # times stay ints (ns)
+        self.horizon = end + int(then_ns)
         if self.realtime:
             gc.disable()   # no collector pauses inside deadlines; collected when idle
             if self.want_fifo and not self.fifo:
@@ -399,7 +408,7 @@ class Scheduler:
             now = self.now()
             self._poll_events(now)
             due = [t for t in self.tasks if t.priority < below_priority
-                   and t.next_due <= now and t.next_due < self.end]
+                   and t.next_due <= now and t.next_due < self.horizon]
             if not due:
                 break
             self._run_task(due[0])
