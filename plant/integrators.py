@@ -161,8 +161,11 @@ class Integrator:
         if scalar is not None:
             rates, coefficients = scalar
             step, x = self._scalar_step, self.x
-            for _ in range(self.substeps):
+            if self.substeps == 1:
                 x = step(rates, coefficients, x, u, h)
+            else:
+                for _ in range(self.substeps):
+                    x = step(rates, coefficients, x, u, h)
             self.x = x
             self.steps += 1
             return x

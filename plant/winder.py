@@ -459,6 +459,8 @@ class Winder(Plant):
     def __init__(self, params: WinderParams, initial: Mapping[str, float] | None = None):
         self.params = params
         self.coefficients = WinderCoefficients.of(params)
+        self._paper_model = params.paper_model
+        self._scalar = None    # see scalar_rates
         self.friction = params.brake_model == "friction"
         self.build_down = params.build_down
         extra_outputs = ()
@@ -504,7 +506,13 @@ class Winder(Plant):
     def scalar_rates(self):
         """`winder_rates` with the present coefficients, for the paper's model (the
         future-work options change the states or make the plant hybrid: None)."""
-        return (winder_rates, self.coefficients) if self.params.paper_model else None
+        # The pair made when the coefficients change, not at every integrator step; the
+        # options that decide the model are fixed when the plant is built.
+        if not self._paper_model:
+            return None
+        if self._scalar is None or self._scalar[1] is not self.coefficients:
+            self._scalar = (winder_rates, self.coefficients)
+        return self._scalar
 
     def derivatives(self, t: float, x: list[float], u: Mapping[str, float]) -> list[float]:
         """dx/dt of equations (8)-(12); `u` holds V (V) and v2ref (m/s)."""
