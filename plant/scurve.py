@@ -271,7 +271,7 @@ class SCurve:
         if not dt > 0.0:
             raise ValueError(f"dt must be positive, got {dt!r}")
         self._update_mode()
-        goal = self._clamped_target() if self.mode is _RUN else 0.0    # self.goal
+        goal = self._clamped_target() if self.mode is _RUN else 0.0    # self.goal, inlined
         v, a = self.v, self.a
         if a == 0.0 and v == goal:
             # At rest on the goal (standstill, or steady at the target speed), where a long

@@ -42,12 +42,11 @@ from .tasks import TaskError, apply_var_config, build_tasks, unpreemptible_pous
 GENERATED_FILE = "<stplc generated>"
 DEFAULT_WATCHDOG_S = 1.0
 
-
-
 # What generated code raises on a fault: its own PlcFaults, and the Python errors of an
 # operation gone wrong (a division by zero, a runaway recursion, an engine bug).
 _ST_FAULTS = (PlcFault, ArithmeticError, RecursionError, TypeError, AttributeError,
               IndexError, ValueError)
+
 
 class LoadError(Exception):
     """The program could not be loaded; `diagnostics` says why, `result` has the sources."""
