@@ -1982,11 +1982,15 @@ class Generator:
         if name == "ABS":
             return self._register(Code(f"b__abs({texts[0]})", bits + 1), t) if not real \
                 else Code(f"b__abs({texts[0]})", 0, single=single)
+        if name in ("MAX", "MIN") and len(args) == 2:
+            return Code(self._selection(name, args[0][0], args[1][0], scope), bits,
+                        single=single)
         if name in ("MAX", "MIN"):
             return Code(f"b__{name.lower()}({', '.join(texts)})", bits, single=single)
         if name == "LIMIT":
-            return Code(f"b__min(b__max({texts[0]}, {texts[1]}), {texts[2]})", bits,
-                        single=single)
+            low, value, high = (a for a, _ in args)
+            bounded = Code(self._selection("MAX", low, value, scope), bits)
+            return Code(self._selection("MIN", bounded, high, scope), bits, single=single)
         if name == "SEL":
             return Code(f"(({texts[1]}, {texts[2]})[{texts[0]}])", bits, single=single)
         if name == "MUX":
@@ -2119,6 +2123,23 @@ class Generator:
             return Code(text, 8)
         longest = lengths[0] if name in ("LEFT", "RIGHT", "MID", "DELETE") and fits else limit
         return Code(text, 0, strlen=min(limit, longest if fits else limit))
+
+    def _selection(self, name: str, first: Code, second: Code, scope: Scope) -> str:
+        """MAX or MIN of two values as a conditional expression rather than a call of
+        Python's max/min (a call costs several times the comparison), with their result:
+        max(a, b) is b only if b > a, min(a, b) is b only if b < a, so a NaN compares as
+        it does in them. Each operand is evaluated once, the first first; one that is not
+        simple goes through a temporary."""
+        def once(code: Code) -> tuple[str, str]:
+            if code.simple:
+                return code.text, code.text
+            temp = scope.temp()
+            return f"({temp} := {code.text})", temp
+
+        a_first, a = once(first)
+        b_first, b = once(second)
+        test = "<" if name == "MAX" else ">"
+        return f"({b} if {a_first} {test} {b_first} else {a})"
 
     def _type_fold(self, node: A.Binary, t: T.Type) -> None:
         if isinstance(node.left, A.Binary) and id(node.left) not in self.program.types:
