@@ -1593,13 +1593,10 @@ class Generator:
                 continue
             site = self.site(idx.span, f"'{self._source_text(e.base)}' ({lo}..{hi})")
             offset = f" - {lo}" if lo else ""
-            if not i.simple:
-                # Evaluate the index once: the walrus sits in the test, which runs first.
-                name = scope.temp()
-                text = (f"{text}[{name}{offset} if {lo} <= ({name} := {i.text}) <= {hi} "
-                        f"else rt__out_of_range({name}, {site})]")
-                continue
-            text = f"{text}[{i.text}{offset} if {lo} <= {i.text} <= {hi} else rt__out_of_range({i.text}, {site})]"
+            # The index evaluated once: its first use is in the test, which runs first.
+            first, index = self._once(i, scope)
+            text = (f"{text}[{index}{offset} if {lo} <= {first} <= {hi} "
+                    f"else rt__out_of_range({index}, {site})]")
         simple = base.simple and all(self.interval(idx, scope) is not None for idx in e.indices)
         return Code(text, _magnitude(self.program.type_of(e)), simple)
 
@@ -1758,11 +1755,7 @@ class Generator:
         """`x / c` and `x MOD c` for a constant c > 0: Python's // and % where x >= 0,
         negated where x < 0, which is the IEC truncation (no helper call)."""
         pyop = "//" if op == "/" else "%"
-        if left.simple:
-            x, test = left.text, left.text
-        else:
-            x = scope.temp()
-            test = f"({x} := {left.text})"
+        test, x = self._once(left, scope)
         text = f"({x} {pyop} {divisor} if {test} >= 0 else -(-{x} {pyop} {divisor}))"
         bits = left.bits if op == "MOD" else max(0, left.bits - divisor.bit_length() + 1)
         return Code(text, bits, nonneg=left.nonneg)
@@ -2111,9 +2104,8 @@ class Generator:
                 return Code(sliced, 0, strlen=min(count, lengths[0]))
         if fits and name == "MID":
             # Positions P .. P+L-1 that exist: Python's slice clips at the end itself.
-            s_text, l_text, p_text = texts
-            p_var = p_text if args[2].simple else scope.temp()
-            p_first = p_text if args[2].simple else f"({p_var} := {p_text})"
+            s_text, l_text, _ = texts
+            p_first, p_var = self._once(args[2], scope)
             start = scope.temp()
             text = f"{s_text}[({start} := b__max({p_first} - 1, 0)):b__max({p_var} - 1 + {l_text}, {start})]"
             return Code(text, 0, strlen=lengths[0])
@@ -2124,20 +2116,24 @@ class Generator:
         longest = lengths[0] if name in ("LEFT", "RIGHT", "MID", "DELETE") and fits else limit
         return Code(text, 0, strlen=min(limit, longest if fits else limit))
 
+    @staticmethod
+    def _once(code: Code, scope: Scope) -> tuple[str, str]:
+        """For an expression used more than once: the text for its first (evaluated)
+        use and for the uses after it. A simple one is repeated; any other is stored in
+        a temporary at its first use (`(t__1 := ...)`, then `t__1`)."""
+        if code.simple:
+            return code.text, code.text
+        temp = scope.temp()
+        return f"({temp} := {code.text})", temp
+
     def _selection(self, name: str, first: Code, second: Code, scope: Scope) -> str:
         """MAX or MIN of two values as a conditional expression rather than a call of
         Python's max/min (a call costs several times the comparison), with their result:
         max(a, b) is b only if b > a, min(a, b) is b only if b < a, so a NaN compares as
         it does in them. Each operand is evaluated once, the first first; one that is not
         simple goes through a temporary."""
-        def once(code: Code) -> tuple[str, str]:
-            if code.simple:
-                return code.text, code.text
-            temp = scope.temp()
-            return f"({temp} := {code.text})", temp
-
-        a_first, a = once(first)
-        b_first, b = once(second)
+        a_first, a = self._once(first, scope)
+        b_first, b = self._once(second, scope)
         test = "<" if name == "MAX" else ">"
         return f"({b} if {a_first} {test} {b_first} else {a})"
 
