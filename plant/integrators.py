@@ -161,11 +161,8 @@ class Integrator:
         if scalar is not None:
             rates, coefficients = scalar
             step, x = self._scalar_step, self.x
-            if self.substeps == 1:
+            for _ in range(self.substeps):
                 x = step(rates, coefficients, x, u, h)
-            else:
-                for _ in range(self.substeps):
-                    x = step(rates, coefficients, x, u, h)
             self.x = x
             self.steps += 1
             return x
