@@ -804,7 +804,9 @@ _DOCS: tuple[CodeDoc, ...] = (
         %IB a byte (8-bit type such as BYTE or SINT), %IW a word (16 bits: INT, WORD, UINT),
         %ID a double word (32 bits: DINT, DWORD, REAL) and %IL 64 bits. An address without a
         size letter is a bit address. Change the address size or the variable's type so the
-        two agree.
+        two agree. A direct address used in a statement (`%QW2 := 5;`) must be a whole
+        address too: not a wildcard (`%I*`), a bit address with its bit, a byte, word,
+        double or long address with its byte offset alone.
         """, """
         PROGRAM Main
         VAR

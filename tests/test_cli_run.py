@@ -251,3 +251,20 @@ def test_a_projects_task_watchdog_fires_in_modelled_time(tmp_path):
     assert "main.st:16:10: fault: watchdog of task Cyc: the scan has run longer than 40.000 ms " \
            "(its 20.000 ms watchdog × 2) and is still running" in r.stderr
     assert json.loads(r.stdout)["GLOBALS"]["ticks"] == 5      # at 0, 10, ... 40 ms
+
+
+def test_direct_addresses_are_image_io_not_globals_of_the_dump(tmp_path):
+    source = tmp_path / "direct.st"
+    source.write_text("""VAR_GLOBAL gCount : INT; END_VAR
+PROGRAM Main
+    gCount := gCount + 1;
+    %QW2 := INT_TO_WORD(gCount * 10);
+END_PROGRAM
+CONFIGURATION C RESOURCE R ON PLC
+    TASK T (INTERVAL := T#10ms, PRIORITY := 1);
+    PROGRAM M WITH T : Main;
+END_RESOURCE END_CONFIGURATION
+""")
+    r = stplc("run", str(source), "--duration", "30ms", "--dump-json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["GLOBALS"] == {"gCount": 3}   # %QW2 is no VAR_GLOBAL

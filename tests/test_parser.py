@@ -148,6 +148,17 @@ def test_a_bare_name_is_not_a_statement():
     assert d.code == "E001" and d.span.line == 2 and "END_FI()" in d.message
 
 
+def test_direct_addresses_in_statements():
+    unit = parse("PROGRAM P\n%QW2 := %IW0 + 1; a := %I0.1 AND %ix0.1 OR %MX8.7;\nEND_PROGRAM\n")
+    first, second = unit.items[0].body
+    assert first.target == A.DirectAddress("%QW2", A.Location("Q", "W", (2,)))
+    assert first.value.left == A.DirectAddress("%IW0", A.Location("I", "W", (0,)))
+    # the size is written out and the case folded, so `%I0.1` and `%ix0.1` are one variable
+    assert second.value.left.left.name == second.value.left.right.name == "%IX0.1"
+    assert [str(loc) for loc in unit.direct_addresses] == ["%QW2", "%IW0", "%IX0.1", "%MX8.7"]
+    assert isinstance(first.target, A.Name)      # everywhere else it is a variable name
+
+
 # ---------------------------------------------------------------- declarations
 
 

@@ -371,6 +371,8 @@ def test_statements_round_trip(parser: ModuleType) -> None:
               (A.While(a, (A.Repeat((A.Exit(),), b),)),)),
         A.Assign(A.BitAccess(A.Index(A.Name("m"), (Int("1"),)), 3), A.BoolLiteral(True), "S="),
         A.CallStmt(A.Call(A.Name("fb"), (A.Argument("Q", c, output=True, negated=True),))),
+        A.Assign(A.DirectAddress("%QW2", A.Location("Q", "W", (2,))),
+                 A.DirectAddress("%IX0.1", A.Location("I", "X", (0, 1)))),
     )
     pou = A.PouDecl("PROGRAM", "P", (), body)
     (printed,) = _reparse(parser, format_unit(A.CompilationUnit("p.st", (pou,)))).items

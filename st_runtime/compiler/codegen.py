@@ -67,6 +67,8 @@ def py_name(name: str) -> str:
     """The Python identifier for an ST identifier (a Python keyword gets a suffix)."""
     if keyword.iskeyword(name) or keyword.issoftkeyword(name) or name in ("self", "G"):
         return name + "__k"
+    if name.startswith("%"):             # a direct address's variable: %IX0.1 is AT__IX0_1
+        return "AT__" + name[1:].replace(".", "_")
     return name
 
 
@@ -1918,6 +1920,8 @@ class Generator:
         if isinstance(sym, PouSymbol) and sym.kind == "PROGRAM":
             return Code(f"PROGRAMS__[{sym.name.upper()!r}]", 0, True)
         raise CompileError(e.span, f"'{e.name}' has no value")
+
+    _expr_DirectAddress = _expr_Name      # the global the indexer declared for the address
 
     def _fold_constant(self, sym: VarSymbol, t: T.Type) -> Optional[Code]:
         init = sym.decl.init

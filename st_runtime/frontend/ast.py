@@ -94,6 +94,16 @@ class Name(Expr):
 
 
 @dataclass(frozen=True, slots=True)
+class DirectAddress(Name):
+    """A directly represented variable in a statement (`%QW2 := 5`, `a := %IX0.1`): the
+    unnamed variable at that address of the image. `name` is the address's text with
+    its size written out (`%I0.1` is `%IX0.1`), by which it is known everywhere a
+    variable name is; `location` is the parsed address."""
+
+    location: Optional[Location] = None
+
+
+@dataclass(frozen=True, slots=True)
 class This(Expr):
     """`THIS` (a pointer to the current FB instance)."""
 
@@ -610,3 +620,6 @@ class CompilationUnit(Node):
 
     path: str
     items: tuple[Declaration, ...]
+    # Every distinct direct address the file's statements use (`DirectAddress`), for the
+    # indexer, which declares each as a located global.
+    direct_addresses: tuple[Location, ...] = ()

@@ -30,8 +30,8 @@ from .lexer import BAD_CHARACTER, COMMENT_NESTING, StLexer, nested_comment_patte
 
 class _Collector:
     """What one parse gathers besides the AST: the file name for spans, pragmas and the
-    markers of unterminated comments and strings (tokens the grammar ignores), and
-    malformed literals."""
+    markers of unterminated comments and strings (tokens the grammar ignores),
+    malformed literals, and the direct addresses the statements use."""
 
     def __init__(self, path: str, text: str) -> None:
         self.path = path
@@ -39,6 +39,7 @@ class _Collector:
         self.pragmas: list[Token] = []
         self.lexical_errors: list[tuple[str, Token]] = []
         self.literal_errors: list[tuple[Any, str]] = []
+        self.direct_addresses: dict[str, A.Location] = {}
 
 
 # The collector of the parse in progress; lark's callbacks have no other way to reach it.
@@ -604,6 +605,14 @@ class AstBuilder(Transformer):
     def name(self, c):
         return A.Name(c[0].value, span=_tspan(c[0]))
 
+    def direct_address(self, c):
+        location = _location(c[0])
+        if not location.size and not location.wildcard:
+            location = A.Location(location.area, "X", location.address, span=location.span)
+        name = str(location)
+        _current[-1].direct_addresses.setdefault(name, location)
+        return A.DirectAddress(name, location, span=location.span)
+
     def this(self, c):
         return A.This(span=_tspan(c[0]))
 
@@ -842,7 +851,8 @@ def _describe_terminal(name: str, parser: lark.Lark) -> str:
 _EXPRESSION_START = {"NAME", "INTEGER", "BASED_INTEGER", "REAL_NUMBER", "STRING_LITERAL",
                      "WSTRING_LITERAL", "DURATION", "DATE_LITERAL", "TOD_LITERAL", "DT_LITERAL",
                      "TRUE", "FALSE", "THIS", "SUPER", "LPAR", "MINUS", "PLUS", "NOT", "STRING",
-                     "WSTRING", "MOD", "AND", "OR", "XOR"}   # the last four: MOD(a, b), ...
+                     "WSTRING", "MOD", "AND", "OR", "XOR",   # these four: MOD(a, b), ...
+                     "LOCATION"}
 # A syntax error names a group as one thing when the terminals marking it are all expected;
 # then every terminal of the group is left out of the list.
 _EXPECTED_GROUPS = [
@@ -989,7 +999,8 @@ def parse_text(text: str, path: str = "<string>", defines: conditional.Defines |
             return None, [error("E006", Span(path, 1, 1, 1, 1),
                                 "the file holds no declarations (no PROGRAM, FUNCTION, "
                                 "FUNCTION_BLOCK, TYPE, VAR_GLOBAL or CONFIGURATION)")]
-        return A.CompilationUnit(path, tuple(items), span=Span(path, 1, 1, 1, 1)), []
+        return A.CompilationUnit(path, tuple(items), tuple(collector.direct_addresses.values()),
+                                 span=Span(path, 1, 1, 1, 1)), []
     finally:
         _current.pop()
 

@@ -164,6 +164,7 @@ _EXPR_HANDLERS: dict[type, Callable[..., tuple[str, int]]] = {
     A.DateTimeLiteral: _verbatim,
     A.EnumLiteral: _enum_literal,
     A.Name: _name,
+    A.DirectAddress: _name,
     A.This: _this,
     A.Super: _super,
     A.Member: _member,

@@ -29,7 +29,7 @@ from ..frontend.conditional import Defines
 from ..loader import LoadResult, load_program
 from ..semantics.checker import CheckedProgram
 from ..semantics import types as T
-from ..semantics.index import PouSymbol, VarSymbol
+from ..semantics.index import PouSymbol, VarSymbol, is_direct_address
 from . import clock as _clock
 from .cost import PROFILES, CostProfile
 from .dump import dump_instance, dump_value
@@ -374,7 +374,8 @@ class Program:
         out: dict[str, Any] = {name: dump_instance(obj, pou)
                                for name, (pou, obj) in self.instances.items()}
         out["GLOBALS"] = {v.name: dump_value(getattr(self.globals_obj, py_name(v.name)), v.type)
-                          for v in self.checked.scope.globals.values()}
+                          for v in self.checked.scope.globals.values()
+                          if not is_direct_address(v)}
         return out
 
     # ---------------------------------------------------------------- faults

@@ -19,7 +19,7 @@ from . import stdlib
 from . import types as T
 from .constants import const_int
 from .index import (GlobalScope, Indexer, PouSymbol, PropertySymbol, VarSymbol, did_you_mean,
-                    fb_init_arguments)
+                    fb_init_arguments, is_direct_address)
 
 
 @dataclass(eq=False)
@@ -112,6 +112,7 @@ class Checker:
             A.BoolLiteral: self._bool_literal, A.StringLiteral: self._string_literal,
             A.DurationLiteral: self._duration_literal, A.DateTimeLiteral: self._datetime_literal,
             A.EnumLiteral: self._enum_literal, A.Name: self._name, A.This: self._this,
+            A.DirectAddress: self._direct_address,
             A.Super: self._super, A.Member: self._member, A.BitAccess: self._bit_access,
             A.Index: self._index, A.Deref: self._deref, A.Call: self._call_expr,
             A.Unary: self._unary, A.Binary: self._binary,
@@ -150,14 +151,20 @@ class Checker:
                        and ((own_copies and other_owner == owner) or (low, high) != (first, last))]
             if clashes:
                 same, other = max(clashes, key=lambda clash: clash[0])   # W006 first
-                message = f"{loc} overlaps {other.decl.location} of '{other.name}'"
+                direct = is_direct_address(other)
+                message = f"{loc} overlaps {other.decl.location}" + \
+                    ("" if direct else f" of '{other.name}'")
                 if same:
-                    message += (f" in the same {'POU' if owner else 'globals'}: stplc "
-                                "updates one from the other only at the next scan")
+                    where = "POU" if owner else "globals" if not (
+                        direct or is_direct_address(sym)) else "globals (a direct address " \
+                        "is a global variable)"
+                    message += (f" in the same {where}: stplc updates one from the other "
+                                "only at the next scan")
+                first_seen = f"{other.name} is used directly at {other.span}" if direct else \
+                    f"'{other.name}' is declared at {other.span}"
                 self.diags.append(warning(
                     "W006" if same else "W005", loc.span, message,
-                    f"'{other.name}' is declared at {other.span}; on a PLC both name the "
-                    "same bits of the image"))
+                    f"{first_seen}; on a PLC both name the same bits of the image"))
             seen.setdefault(loc.area, []).append((first, last, owner, sym))
 
     def err(self, code: str, span: Span, message: str, *notes: str) -> None:
@@ -938,10 +945,27 @@ class Checker:
                 names += [v.name for v in p.vars.values()]
                 p = p.base
             pou = pou.owner
-        names += [g.name for g in self.scope.globals.values()]
+        names += [g.name for g in self.scope.globals.values() if not is_direct_address(g)]
         names += [v[0] for enum_list in self.scope.enum_values.values() for v in
                   (enum_list[0].values[k] for k in enum_list[0].values)]
         return names
+
+    def _direct_address(self, e: A.DirectAddress, ctx: Context, expected: Any) -> T.Type:
+        """`%IX0.1`, `%QW2` in a statement: the variable the indexer declared for it."""
+        location = e.location
+        if location.wildcard:
+            self.err("E051", e.span, f"{location} in a statement needs a full address "
+                     "(`%I*` and `%Q*` are only for declarations that VAR_CONFIG maps)")
+            return T.ERROR
+        if location.size == "X" and (len(location.address) != 2 or location.address[1] > 7):
+            self.err("E051", e.span, f"a bit address is written %{location.area}X<byte>.<bit> "
+                     "with bit 0..7")
+            return T.ERROR
+        if location.size != "X" and len(location.address) != 1:
+            self.err("E051", e.span, f"%{location.area}{location.size} takes one number, the "
+                     f"byte offset, not {'.'.join(map(str, location.address))}")
+            return T.ERROR
+        return self._name(e, ctx, expected)
 
     def _name(self, e: A.Name, ctx: Context, expected: Optional[T.Type]) -> T.Type:
         key = e.name.upper()

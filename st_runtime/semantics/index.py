@@ -217,6 +217,9 @@ class Indexer:
             self.named_type(name, self._type_decls[name].span)
         for block in _global_blocks(units):
             self.add_vars(block, self.scope.globals, None)
+        for unit in units:
+            for location in unit.direct_addresses:
+                self._declare_direct_address(location)
         for pou in list(self.scope.pous.values()):
             self._fill_pou(pou)
         return self.scope
@@ -472,6 +475,20 @@ class Indexer:
             table[key] = VarSymbol(decl.name, t, block.section, decl.span, decl,
                                    block.constant, retain, owner)
 
+    def _declare_direct_address(self, location: A.Location) -> None:
+        """A direct address used in a statement (`%QW2 := 5`) is the unnamed variable at
+        that address: declared here as a located global named by the address, of the
+        address size's bit-string type (BOOL, BYTE, WORD, DWORD, LWORD), so that every
+        task loads and stores it with the image like any located variable."""
+        name = str(location)
+        if location.wildcard or name in self.scope.globals:
+            return                       # a wildcard is the checker's E051
+        type_name = DIRECT_ADDRESS_TYPES[location.size]
+        decl = A.VarDecl(name, A.NamedType(type_name, span=location.span), None, location,
+                         span=location.span)
+        self.scope.globals[name] = VarSymbol(name, T.ELEMENTARY[type_name], "VAR_GLOBAL",
+                                             location.span, decl, used=True)
+
     def initialised_fb(self, spec: A.TypeSpec) -> Optional[PouSymbol]:
         """The FUNCTION_BLOCK of a declaration `c : FB_X(name := value, ...)`, which gives
         the FB_init of the instance its arguments (it parses like an enumeration with a
@@ -543,6 +560,16 @@ class Indexer:
         self.diags.append(error("E011", span, f"unknown {what} '{name}'",
                                 *did_you_mean(name, candidates)))
         return None
+
+
+# The type of a direct address used in a statement, by its size letter.
+DIRECT_ADDRESS_TYPES = {"X": "BOOL", "B": "BYTE", "W": "WORD", "D": "DWORD", "L": "LWORD"}
+
+
+def is_direct_address(sym: VarSymbol) -> bool:
+    """Whether `sym` is the variable of a direct address used in a statement (declared
+    by the indexer, not by the program: no VAR_GLOBAL of the dump, no name to suggest)."""
+    return sym.name.startswith("%")
 
 
 def _global_blocks(units: list[A.CompilationUnit]) -> Iterable[A.VarBlock]:

@@ -67,4 +67,8 @@ END_VAR
     mwStatusWord.15 := diEmergencyStop;
     mxHeartbeat := NOT mxHeartbeat;
     qbIndicators := SHL(ibSelector, 1) OR 16#01;
+
+    // direct addresses in statements, as older programs write them
+    %QX12.3 := %IX6.2 AND NOT diEmergencyStop;
+    %MW30 := %IW14;
 END_PROGRAM
