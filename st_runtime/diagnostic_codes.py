@@ -943,7 +943,8 @@ _DOCS: tuple[CodeDoc, ...] = (
         The assignment converts between an integer and a bit string (WORD to INT, DINT to
         DWORD), or from an integer that a REAL cannot hold exactly (DINT, UDINT, LINT) to
         a REAL, without a conversion function, or stores an enumeration in an integer (or
-        compares it with one), which an enumeration with {attribute 'strict'} refuses.
+        compares it with one, computes with it, stores an integer in it), which an
+        enumeration with {attribute 'strict'} refuses.
         (SINT, INT, USINT and UINT widen to REAL in IEC itself and are not flagged.)
         CODESYS and TwinCAT accept this silently, but
         IEC 61131-3 requires the explicit conversion, and stricter IEC compilers may

@@ -751,6 +751,17 @@ class Checker:
             return True
         elif _same_type(source, target):
             return True
+        elif isinstance(t, T.EnumType) and not t.strict and (
+                isinstance(s, T.Elementary) and s.is_integral and
+                (s is t.base or T.widens(source, t.base))
+                or isinstance(s, T.IntLiteralType) and s.value is not None and
+                T.fits(s.value, t.base)):
+            self.diags.append(warning("W003", expr.span,
+                                      f"implicit conversion from {source} to the enumeration "
+                                      f"{t.name}", "CODESYS and TwinCAT accept it unless the "
+                                      "type has {attribute 'strict'}; IEC 61131-3 allows "
+                                      "only the enumeration's own values here"))
+            return True
         elif isinstance(s, T.EnumType) and not s.strict and isinstance(t, T.Elementary) and \
                 t.is_integral and (t is s.base or T.widens(s.base, target)):
             self.diags.append(warning("W003", expr.span,
@@ -1149,6 +1160,11 @@ class Checker:
         if t is T.ERROR:
             return t
         s = T.strip(t)
+        if isinstance(s, T.EnumType) and not s.strict:
+            if not (e.op == "NOT" and s.flags):
+                self._warn_enum_as_integer(e, s, f"the enumeration {s.name} used as an "
+                                           f"integer in {e.op}")
+            s = s.base
         if e.op == "NOT":
             if s is T.BOOL or isinstance(s, T.Elementary) and s.is_integral:
                 return s
@@ -1173,6 +1189,8 @@ class Checker:
         result = _binary_type(op, T.strip(lt), T.strip(rt))
         if result is None and op in _CMP_OPS:
             result = self._enum_integer_comparison(e, T.strip(lt), T.strip(rt))
+        elif result is None:
+            result = self._enum_arithmetic(e, T.strip(lt), T.strip(rt))
         if result is None:
             self.err("E021", e.span, f"operator {op} cannot combine {lt} and {rt}",
                      *_binary_hint(op, T.strip(lt), T.strip(rt)))
@@ -1200,6 +1218,27 @@ class Checker:
                                   "type has {attribute 'strict'}; IEC 61131-3 needs TO_"
                                   f"{enum.base.name}"))
         return T.BOOL
+
+    def _enum_arithmetic(self, e: A.Binary, a: T.Type, b: T.Type) -> Optional[T.Type]:
+        """The type of arithmetic or a bit operation on enumeration values, computed on
+        the base type as CODESYS and TwinCAT do unless the type has {attribute 'strict'}
+        (W003, without it for AND, OR and XOR of {attribute 'flags'} enumerations); else
+        None."""
+        enums = [t for t in (a, b) if isinstance(t, T.EnumType)]
+        if not enums or any(t.strict for t in enums):
+            return None
+        result = _binary_type(e.op, *(t.base if isinstance(t, T.EnumType) else t
+                                      for t in (a, b)))
+        if result is not None and not (e.op in _LOGIC_OPS and all(t.flags for t in enums)):
+            self._warn_enum_as_integer(e, enums[0], f"the enumeration {enums[0].name} used "
+                                       f"as an integer in {e.op}")
+        return result
+
+    def _warn_enum_as_integer(self, e: A.Expr, enum: T.EnumType, message: str) -> None:
+        self.diags.append(warning("W003", e.span, message, "CODESYS and TwinCAT compute it "
+                                  f"on the base type {enum.base.name} unless the type has "
+                                  "{attribute 'strict'}; IEC 61131-3 needs TO_"
+                                  f"{enum.base.name}"))
 
     def _type_literal(self, e: A.Expr, t: T.Type) -> None:
         """Give an untyped literal (possibly negated) the type its context decided."""
@@ -1722,6 +1761,10 @@ def _category(t: T.Type) -> Optional[str]:
 
 
 def _binary_hint(op: str, a: T.Type, b: T.Type) -> tuple[str, ...]:
+    strict = next((t for t in (a, b) if isinstance(t, T.EnumType) and t.strict), None)
+    if strict is not None:
+        return (f"{strict.name} has {{attribute 'strict'}}: convert it explicitly, e.g. "
+                f"TO_{strict.base.name}",)
     if op in _LOGIC_OPS and (a is T.BOOL) != (b is T.BOOL):
         return ("both operands must be BOOL, or both integers/bit strings",)
     if _numeric(a) and _numeric(b):

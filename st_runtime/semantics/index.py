@@ -305,8 +305,10 @@ class Indexer:
             self._fill_struct(struct, spec)
             return struct
         if isinstance(spec, A.EnumType):
-            strict = any("attribute 'strict'" in p.replace('"', "'") for p in decl.pragmas)
-            return self._enum(decl.name, spec, strict)
+            attributes = [p.replace('"', "'") for p in decl.pragmas]
+            enum = self._enum(decl.name, spec, any("attribute 'strict'" in p for p in attributes))
+            enum.flags = any("attribute 'flags'" in p for p in attributes)
+            return enum
         return self.resolve(spec)
 
     def _fill_struct(self, struct: T.StructType, spec: A.StructType) -> None:

@@ -169,6 +169,7 @@ class EnumType(Type):
     values: dict[str, tuple[str, int]] = field(default_factory=dict)
     base: Elementary = INT
     strict: bool = False    # {attribute 'strict'}: no implicit conversion to its base
+    flags: bool = False     # {attribute 'flags'}: AND, OR, XOR and NOT without W003
 
 
 @dataclass(frozen=True, eq=False, slots=True)
