@@ -293,6 +293,19 @@ def test_actions_written_after_their_pou_are_attached():
     assert unit.items[0].actions[0].name == "Reset" and len(unit.items) == 1
 
 
+def test_methods_and_properties_written_after_their_function_block_are_attached():
+    unit = parse("FUNCTION_BLOCK F VAR x : INT; END_VAR END_FUNCTION_BLOCK\n"
+                 "{attribute 'hide'}\nMETHOD Reset : BOOL x := 0; END_METHOD\n"
+                 "PROPERTY Value : INT GET Value := x; END_GET END_PROPERTY\n"
+                 "PROGRAM P END_PROGRAM\n")
+    fb, program = unit.items
+    assert [m.name for m in fb.methods] == ["Reset"] and fb.methods[0].pragmas == \
+        ("{attribute 'hide'}",)
+    assert [p.name for p in fb.properties] == ["Value"] and not program.methods
+    d = error_of("FUNCTION Sum : INT END_FUNCTION\nMETHOD M : BOOL END_METHOD\n")
+    assert d.code == "E001" and d.span.line == 2 and "must follow the FUNCTION_BLOCK" in d.message
+
+
 def test_spans_locate_nodes():
     unit = parse("PROGRAM P\nVAR x : INT; END_VAR\n  x := x + 1;\nEND_PROGRAM")
     stmt = unit.items[0].body[0]

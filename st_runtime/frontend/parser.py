@@ -216,17 +216,30 @@ class AstBuilder(Transformer):
                 items.append(attach.declaration(A.GlobalVarDecl(item, span=item.span)))
             elif isinstance(item, A.VarConfigBlock):
                 raise BuildError("E001", item.span, "VAR_CONFIG must be inside a CONFIGURATION")
-            elif isinstance(item, A.ActionDecl):
-                # CODESYS 2.3 exports write a POU's actions after its END_ keyword.
-                owner = items[-1] if items and isinstance(items[-1], A.PouDecl) else None
-                if owner is None:
-                    raise BuildError("E001", item.span,
-                                     f"ACTION {item.name} must follow the POU it belongs to")
-                action = replace(item, pragmas=attach.before_node(item))
-                items[-1] = replace(owner, actions=owner.actions + (action,))
+            elif isinstance(item, (A.ActionDecl, A.MethodDecl, A.PropertyDecl)):
+                # CODESYS 2.3 exports write a POU's actions after its END_ keyword, and
+                # text exports of CODESYS V3 and TwinCAT its methods and properties.
+                items[-1] = self._attached(items[-1] if items else None, item, attach)
             else:
                 items.append(attach.declaration(item))
         return items
+
+    @staticmethod
+    def _attached(owner: Any, member: Any, attach: "_PragmaAttacher") -> A.PouDecl:
+        """`owner` with `member`, an ACTION, METHOD or PROPERTY written after the owner's
+        END_ keyword, as one of its own (a METHOD or PROPERTY needs a FUNCTION_BLOCK or a
+        PROGRAM before it, an ACTION any POU)."""
+        kind = {A.ActionDecl: "ACTION", A.MethodDecl: "METHOD",
+                A.PropertyDecl: "PROPERTY"}[type(member)]
+        kinds = ("PROGRAM", "FUNCTION_BLOCK") if kind != "ACTION" else \
+            ("PROGRAM", "FUNCTION_BLOCK", "FUNCTION")
+        if not isinstance(owner, A.PouDecl) or owner.kind not in kinds:
+            raise BuildError("E001", member.span, f"{kind} {member.name} must follow the "
+                             f"{'POU' if kind == 'ACTION' else 'FUNCTION_BLOCK'} it "
+                             "belongs to")
+        member = replace(member, pragmas=attach.before_node(member))
+        field = {"ACTION": "actions", "METHOD": "methods", "PROPERTY": "properties"}[kind]
+        return replace(owner, **{field: getattr(owner, field) + (member,)})
 
     # -- POUs
 
