@@ -279,8 +279,11 @@ class Program:
         if self.scheduler is None:
             if self.timing is None:
                 raise ValueError("load the program with timing='virtual' or 'wall' to run tasks")
+            limit_s = self.watchdog.limit_s
             self.scheduler = Scheduler(build_tasks(self), realtime=bool(realtime), speed=speed,
-                                       scan_overhead_ns=0 if realtime else self.profile.scan_overhead_ns)
+                                       scan_overhead_ns=0 if realtime else self.profile.scan_overhead_ns,
+                                       default_watchdog_ns=None if limit_s is None else
+                                       round(limit_s * 1e9))
             self.namespace["CPU"] = self.scheduler.cpu
         elif (realtime is not None and bool(realtime) != self.scheduler.realtime) or \
                 (speed is not None and speed != self.scheduler.speed):

@@ -309,8 +309,12 @@ class Scheduler:
     the wall clock."""
 
     def __init__(self, tasks: list[Task], realtime: bool = False, speed: Optional[float] = None,
-                 scan_overhead_ns: int = 0):
+                 scan_overhead_ns: int = 0, default_watchdog_ns: Optional[int] = None):
         self.tasks = sorted(tasks, key=lambda t: t.priority)
+        # Virtual time: the longest a scan of a task without a watchdog of its own may run,
+        # in modelled time, so that an endless loop faults at the same point every run
+        # (the wall-clock watchdog, which fires wherever the host has got to, stays behind).
+        self.default_watchdog_ns = None if realtime else default_watchdog_ns
         self.realtime = realtime
         self.speed = speed
         self.scan_overhead_ns = scan_overhead_ns
@@ -502,9 +506,12 @@ class Scheduler:
         cpu.running.append(task)
         cpu.nested_ns.append(0)
         outer_limit = self.watchdog_limit
-        if task.watchdog_ns is not None and not realtime:
+        if not realtime:
             # The first time at which the scan is longer than watchdog × sensitivity.
-            task._deadline = start + task.watchdog_ns * task.watchdog_sensitivity + 1
+            if task.watchdog_ns is not None:
+                task._deadline = start + task.watchdog_ns * task.watchdog_sensitivity + 1
+            elif self.default_watchdog_ns is not None:
+                task._deadline = start + self.default_watchdog_ns + 1
             if task._deadline < outer_limit:
                 self.watchdog_limit = task._deadline
         self._update_due(task.priority)
@@ -579,8 +586,13 @@ class Scheduler:
         """Raise the WatchdogFault of the running scan whose watchdog deadline `now` has
         passed (the earliest, if several have): the scan has run longer than watchdog
         time × sensitivity and is still running (an endless loop, usually)."""
-        expired = [t for t in self.cpu.running if t.watchdog_ns is not None and t._deadline <= now]
+        expired = [t for t in self.cpu.running if t._deadline <= now]
         task = min(expired, key=lambda t: t._deadline)
+        if task.watchdog_ns is None:
+            raise WatchdogFault(f"watchdog: the scan of task {task.name} has run longer than "
+                                f"{self.default_watchdog_ns / 1e9:g} s of modelled time and is "
+                                "still running (the limit of a task without a watchdog of its "
+                                "own: --watchdog)")     # located at the statement it stopped
         raise WatchdogFault(f"watchdog of task {task.name}: the scan has run longer than "
                             f"{_limit_text(task)} and is still running", task.span)
 
