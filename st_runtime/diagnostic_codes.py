@@ -140,6 +140,18 @@ _DOCS: tuple[CodeDoc, ...] = (
         """, """
         $ stplc check export/MyMachine.EXP
         """, checkable=False),
+    _doc("E009", "TwinCAT object file stplc cannot read", """
+        A TwinCAT 3 object file (.TcPOU, .TcDUT, .TcGVL, .TcIO) is XML holding the ST of one
+        POU, data type, global variable list or interface in CDATA sections. This one is
+        not: its root is not <TcPlcObject>, an element is left open or closed twice (the
+        XML is broken), it holds no POU, DUT, GVL or Itf, or the POU (or one of its
+        methods or actions) is written in FBD, LD, SFC, CFC or IL, which stplc does not
+        run. Save the file again from TwinCAT, or write the POU in Structured Text.
+        """, """
+        $ stplc check PLC/POUs/MAIN.TcPOU     (MAIN is implemented in FBD)
+        """, """
+        $ stplc check PLC/POUs/MAIN.TcPOU     (MAIN is implemented in ST)
+        """, checkable=False),
     _doc("E006", "empty file", """
         The file parsed, but it declares nothing: no PROGRAM, FUNCTION, FUNCTION_BLOCK,
         TYPE, VAR_GLOBAL or CONFIGURATION, only comments and whitespace. This usually means

@@ -9,11 +9,13 @@ from typing import Iterable, Optional
 from .diagnostics import Diagnostic, error
 from .frontend.ast import CompilationUnit
 from .frontend.conditional import Defines
+from .frontend import twincat
 from .frontend.parser import parse_file
 from .semantics.checker import CheckedProgram, check
 from .source import SourceFile, Span
 
-ST_SUFFIXES = (".st", ".exp")
+# What a directory's ST sources are: ST text, CODESYS 2.3 exports, TwinCAT 3 objects.
+ST_SUFFIXES = (".st", ".exp", *twincat.SUFFIXES)
 
 
 @dataclass
@@ -31,7 +33,8 @@ class LoadResult:
 
 
 def expand_targets(targets: Iterable[str]) -> tuple[list[str], list[Diagnostic]]:
-    """Files named directly, plus the ST files (`*.st`, `*.EXP`) under named directories."""
+    """Files named directly, plus the ST files (`*.st`, `*.EXP`, TwinCAT's `*.TcPOU`,
+    `*.TcDUT`, `*.TcGVL`, `*.TcIO`) under named directories."""
     paths: list[str] = []
     diags: list[Diagnostic] = []
     for target in targets:
@@ -41,7 +44,8 @@ def expand_targets(targets: Iterable[str]) -> tuple[list[str], list[Diagnostic]]
                            and f.suffix.lower() in ST_SUFFIXES)
             if not found:
                 diags.append(error("E004", Span(target, 1, 1, 1, 1),
-                                   "this directory holds no .st or .EXP files"))
+                                   "this directory holds no ST files (.st, .EXP, or "
+                                   "TwinCAT's .TcPOU, .TcDUT, .TcGVL, .TcIO)"))
             paths.extend(found)
         else:
             paths.append(target)

@@ -69,6 +69,8 @@ def py_name(name: str) -> str:
         return name + "__k"
     if name.startswith("%"):             # a direct address's variable: %IX0.1 is AT__IX0_1
         return "AT__" + name[1:].replace(".", "_")
+    if "." in name:                      # a qualified_only list's global: GVL.x is GVL__x
+        return name.replace(".", "__")
     return name
 
 
@@ -1922,6 +1924,7 @@ class Generator:
         raise CompileError(e.span, f"'{e.name}' has no value")
 
     _expr_DirectAddress = _expr_Name      # the global the indexer declared for the address
+    _expr_QualifiedName = _expr_Name      # GVL.x: the global the checker found for it
 
     def _fold_constant(self, sym: VarSymbol, t: T.Type) -> Optional[Code]:
         init = sym.decl.init

@@ -94,6 +94,14 @@ class Name(Expr):
 
 
 @dataclass(frozen=True, slots=True)
+class QualifiedName(Name):
+    """`GVL_Main.x`: the global `name` of the global variable list `namespace`, written
+    with the list's name (what `semantics.namespaces` makes of such a member access)."""
+
+    namespace: str = ""
+
+
+@dataclass(frozen=True, slots=True)
 class DirectAddress(Name):
     """A directly represented variable in a statement (`%QW2 := 5`, `a := %IX0.1`): the
     unnamed variable at that address of the image. `name` is the address's text with
@@ -554,10 +562,13 @@ class InterfaceDecl(Node):
 
 @dataclass(frozen=True, slots=True)
 class GlobalVarDecl(Node):
-    """A top-level VAR_GLOBAL block (a CODESYS global variable list)."""
+    """A top-level VAR_GLOBAL block (a CODESYS global variable list). `namespace` is the
+    list's name where the source gives one (a TwinCAT `.TcGVL` file's `GVL_Main`), by
+    which the code may qualify its variables (`GVL_Main.x`)."""
 
     block: VarBlock
     pragmas: tuple[str, ...] = ()
+    namespace: Optional[str] = None
 
 
 @dataclass(frozen=True, slots=True)

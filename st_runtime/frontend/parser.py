@@ -24,7 +24,7 @@ from ..diagnostics import Diagnostic, error
 from ..source import SourceError, SourceFile, Span, read_source
 from . import ast as A
 from . import literals as L
-from . import conditional
+from . import conditional, twincat
 from .lexer import BAD_CHARACTER, COMMENT_NESTING, StLexer, nested_comment_pattern
 
 
@@ -1032,8 +1032,20 @@ def _lexical_diagnostics(collector: _Collector, path: str) -> list[Diagnostic]:
 
 def parse_source(source: SourceFile, defines: conditional.Defines | None = None
                  ) -> tuple[A.CompilationUnit | None, list[Diagnostic]]:
-    """Parse an already read source file."""
-    return parse_text(source.text, source.path, defines)
+    """Parse an already read source file: ST text, or a TwinCAT object file (`.TcPOU`,
+    ...), whose ST is laid out where it stands in the XML (`twincat.render`)."""
+    if not twincat.is_twincat(source.path):
+        return parse_text(source.text, source.path, defines)
+    rendered = twincat.render(source.text, source.path)
+    if rendered.diagnostics:
+        return None, rendered.diagnostics
+    unit, diags = parse_text(rendered.text, source.path, defines)
+    if unit is None or not rendered.gvl_names:
+        return unit, diags
+    name = rendered.gvl_names[0]        # one global variable list per .TcGVL file
+    items = tuple(replace(item, namespace=name) if isinstance(item, A.GlobalVarDecl) else item
+                  for item in unit.items)
+    return replace(unit, items=items), diags
 
 
 def parse_file(path: str, defines: conditional.Defines | None = None

@@ -165,6 +165,7 @@ _EXPR_HANDLERS: dict[type, Callable[..., tuple[str, int]]] = {
     A.EnumLiteral: _enum_literal,
     A.Name: _name,
     A.DirectAddress: _name,
+    A.QualifiedName: lambda e: (f"{e.namespace}.{e.name}", _POSTFIX),
     A.This: _this,
     A.Super: _super,
     A.Member: _member,

@@ -96,6 +96,13 @@ class Instance:
         """The Python attribute names along `path`, the type at its end, and whether a
         variable on the way is a CONSTANT."""
         first, *members = path.split(".")
+        if members and first.upper() not in self._vars:
+            # `GVL_Main.x`: a global of a named list (keyed so when it is qualified_only)
+            qualified = f"{first}.{members[0]}".upper()
+            sym = self._vars.get(qualified) or self._vars.get(members[0].upper())
+            if sym is not None and sym.namespace == first.upper():
+                first, members = (qualified if qualified in self._vars else members[0]), \
+                    members[1:]
         sym = self._symbol(first)
         attributes, var_type, constant = [py_name(sym.name)], sym.type, sym.constant
         for member in members:

@@ -18,6 +18,7 @@ from ..source import Span
 from . import stdlib
 from . import types as T
 from .constants import const_int
+from .namespaces import qualify
 from .index import (GlobalScope, Indexer, PouSymbol, PropertySymbol, VarSymbol, did_you_mean,
                     fb_init_arguments, is_direct_address)
 
@@ -88,6 +89,7 @@ _SIZE_BITS = {"X": 1, "B": 8, "W": 16, "D": 32, "L": 64}
 
 def check(units: list[A.CompilationUnit]) -> tuple[CheckedProgram, list[Diagnostic]]:
     """Index and check a whole program (all its files together)."""
+    units = qualify(units)
     indexer = Indexer()
     scope = indexer.index(units)
     checker = Checker(scope, indexer)
@@ -112,7 +114,7 @@ class Checker:
             A.BoolLiteral: self._bool_literal, A.StringLiteral: self._string_literal,
             A.DurationLiteral: self._duration_literal, A.DateTimeLiteral: self._datetime_literal,
             A.EnumLiteral: self._enum_literal, A.Name: self._name, A.This: self._this,
-            A.DirectAddress: self._direct_address,
+            A.DirectAddress: self._direct_address, A.QualifiedName: self._qualified_name,
             A.Super: self._super, A.Member: self._member, A.BitAccess: self._bit_access,
             A.Index: self._index, A.Deref: self._deref, A.Call: self._call_expr,
             A.Unary: self._unary, A.Binary: self._binary,
@@ -183,7 +185,11 @@ class Checker:
             elif isinstance(item, A.InterfaceDecl):
                 self._check_interface(item)
             elif isinstance(item, A.GlobalVarDecl):
-                self._check_var_block(item.block, Context(_GLOBAL_POU, None), self.scope.globals)
+                table = self.scope.globals
+                if item.namespace is not None:   # a qualified_only list's are keyed GVL.x
+                    table = {v.decl.name.upper(): v for v in table.values()
+                             if v.namespace == item.namespace.upper() and v.decl is not None}
+                self._check_var_block(item.block, Context(_GLOBAL_POU, None), table)
             elif isinstance(item, A.TypeDecl):
                 self._check_type_init(item)
             elif isinstance(item, A.ConfigDecl):
@@ -978,6 +984,21 @@ class Checker:
             return T.ERROR
         return self._name(e, ctx, expected)
 
+    def _qualified_name(self, e: A.QualifiedName, ctx: Context, expected: Any) -> T.Type:
+        """`GVL_Main.x`: the global `x` of the global variable list `GVL_Main`."""
+        namespace = e.namespace.upper()
+        sym = self.scope.globals.get(f"{namespace}.{e.name.upper()}") or \
+            self.scope.globals.get(e.name.upper())
+        if sym is None or sym.namespace != namespace:
+            members = [v.name.rsplit(".", 1)[-1] for v in self.scope.globals.values()
+                       if v.namespace == namespace]
+            self.err("E010", e.span, f"the global variable list {e.namespace} has no "
+                     f"variable '{e.name}'", *did_you_mean(e.name, members))
+            return T.ERROR
+        sym.used = True
+        self.symbols[id(e)] = sym
+        return sym.type
+
     def _name(self, e: A.Name, ctx: Context, expected: Optional[T.Type]) -> T.Type:
         key = e.name.upper()
         var = self._lookup_var(key, ctx)
@@ -1020,6 +1041,13 @@ class Checker:
             return T.ERROR
         if key in self.scope.types or key in T.ELEMENTARY:
             self.err("E015", e.span, f"'{e.name}' is a type, not a value")
+            return T.ERROR
+        qualified = [v.name for v in self.scope.globals.values()
+                     if v.qualified_only and v.name.rsplit(".", 1)[-1].upper() == key]
+        if qualified:
+            self.err("E010", e.span, f"unknown identifier '{e.name}'", f"the global "
+                     f"variable list {qualified[0].split('.')[0]} is {{attribute "
+                     f"'qualified_only'}}: write {' or '.join(qualified)}")
             return T.ERROR
         self.err("E010", e.span, f"unknown identifier '{e.name}'",
                  *did_you_mean(e.name, self._visible_names(ctx)))

@@ -34,6 +34,11 @@ class VarSymbol:
     retain: bool = False
     owner: Optional["PouSymbol"] = None
     used: bool = False
+    # A global of a named global variable list (a TwinCAT .TcGVL): its upper-case name,
+    # and whether the list is {attribute 'qualified_only'} (then only `GVL.x` reaches it,
+    # and it is keyed and named `GVL.x` itself).
+    namespace: Optional[str] = None
+    qualified_only: bool = False
 
     @property
     def is_input(self) -> bool:
@@ -160,6 +165,7 @@ class GlobalScope:
     globals: dict[str, VarSymbol] = field(default_factory=dict)
     enum_values: dict[str, list[T.EnumType]] = field(default_factory=dict)
     configurations: list[A.ConfigDecl] = field(default_factory=list)
+    namespaces: set[str] = field(default_factory=set)   # upper-case global variable lists
     type_spans: dict[str, Span] = field(default_factory=dict)
 
 
@@ -208,15 +214,18 @@ class Indexer:
             self._register(unit, standard=unit is all_units[0])
         # Global constants may size arrays and types declared before them (or in another
         # file): their initial values are known before any declaration is resolved.
-        for block in _global_blocks(units):
+        for block, _, _ in _global_blocks(units):
             if block.constant:
                 for decl in block.decls:
                     if isinstance(decl.init, A.Expr):
                         self._global_constants.setdefault(decl.name.upper(), decl.init)
         for name in list(self._type_decls):
             self.named_type(name, self._type_decls[name].span)
-        for block in _global_blocks(units):
-            self.add_vars(block, self.scope.globals, None)
+        for block, namespace, qualified_only in _global_blocks(units):
+            if namespace is None:
+                self.add_vars(block, self.scope.globals, None)
+            else:
+                self._add_namespaced(block, namespace, qualified_only)
         for unit in units:
             for location in unit.direct_addresses:
                 self._declare_direct_address(location)
@@ -477,6 +486,23 @@ class Indexer:
             table[key] = VarSymbol(decl.name, t, block.section, decl.span, decl,
                                    block.constant, retain, owner)
 
+    def _add_namespaced(self, block: A.VarBlock, namespace: str, qualified_only: bool) -> None:
+        """The globals of a named global variable list: under their own names, and for a
+        qualified_only list under `GVL.x` alone (two lists may then both have an `x`)."""
+        table: dict[str, VarSymbol] = {}
+        self.add_vars(block, table, None)
+        self.scope.namespaces.add(namespace.upper())
+        for key, sym in table.items():
+            sym.namespace, sym.qualified_only = namespace.upper(), qualified_only
+            if qualified_only:
+                sym.name = f"{namespace}.{sym.name}"
+                key = sym.name.upper()
+            existing = self.scope.globals.get(key)
+            if existing is not None:
+                self._duplicate(sym.span, "variable", sym.name, existing.span)
+                continue
+            self.scope.globals[key] = sym
+
     def _declare_direct_address(self, location: A.Location) -> None:
         """A direct address used in a statement (`%QW2 := 5`) is the unnamed variable at
         that address: declared here as a located global named by the address, of the
@@ -574,16 +600,23 @@ def is_direct_address(sym: VarSymbol) -> bool:
     return sym.name.startswith("%")
 
 
-def _global_blocks(units: list[A.CompilationUnit]) -> Iterable[A.VarBlock]:
-    """Every VAR_GLOBAL block: top-level ones and those of configurations and resources."""
+def _global_blocks(units: list[A.CompilationUnit]
+                   ) -> Iterable[tuple[A.VarBlock, Optional[str], bool]]:
+    """Every VAR_GLOBAL block, top-level ones and those of configurations and resources,
+    with the name of its global variable list (None without one) and whether the list is
+    {attribute 'qualified_only'}."""
     for unit in units:
         for item in unit.items:
             if isinstance(item, A.GlobalVarDecl):
-                yield item.block
+                qualified = any("attribute 'qualified_only'" in p.replace('"', "'")
+                                for p in item.pragmas)
+                yield item.block, item.namespace, qualified and item.namespace is not None
             elif isinstance(item, A.ConfigDecl):
-                yield from item.var_blocks
+                for block in item.var_blocks:
+                    yield block, None, False
                 for res in item.resources:
-                    yield from res.var_blocks
+                    for block in res.var_blocks:
+                        yield block, None, False
 
 
 def _describe_kind(item: Any) -> str:

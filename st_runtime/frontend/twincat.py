@@ -1,0 +1,201 @@
+"""TwinCAT 3 source files: the ST inside the XML of `.TcPOU`, `.TcDUT`, `.TcGVL` and
+`.TcIO` files, as the text the parser reads.
+
+A TwinCAT project keeps each POU, data type, global variable list and interface in an
+XML file whose CDATA sections hold the ST: a POU's declaration (`FUNCTION_BLOCK FB_X
+... END_VAR`, without its END_ keyword), its implementation, and its methods, properties
+and actions, each a declaration and an implementation of its own. `render` turns such a
+file into one ST text in which every CDATA section stays at the line and column it has
+in the file, the markup around it is blanked to spaces (newlines kept), and the keywords
+the sections leave out (`END_FUNCTION_BLOCK`, `END_METHOD`, `GET` ... `END_GET`,
+`ACTION Name:` ... `END_ACTION`, `END_INTERFACE`) are written where the closing tags
+were. So every diagnostic and every run-time fault points at the file's own line and
+column, and the source line shown under it is the file's.
+
+A global variable list's name (`<GVL Name="GVL_Main">`) is returned beside the text:
+the code reaches its variables as `GVL_Main.x` (see `semantics.namespaces`). A POU
+written in another language (FBD, LD, SFC, CFC, IL) is an E009 error, as is a file that
+is not a TwinCAT PLC object.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Optional
+
+from ..diagnostics import Diagnostic, error
+from ..source import Span
+
+SUFFIXES = (".tcpou", ".tcdut", ".tcgvl", ".tcio")
+_OBJECTS = ("POU", "DUT", "GVL", "Itf")
+
+_MARKUP = re.compile(r"<!\[CDATA\[(?P<cdata>.*?)\]\]>|<!--.*?-->|<\?.*?\?>"
+                     r"|<(?P<close>/)?(?P<tag>[A-Za-z_][\w.:-]*)(?P<attrs>[^>]*?)(?P<empty>/)?>",
+                     re.S)
+_NAME_ATTRIBUTE = re.compile(r"""\bName\s*=\s*(["'])(.*?)\1""")
+# Comments, pragmas and blanks before the keyword that opens a POU's declaration.
+_LEADING = re.compile(r"(?:\s+|\(\*.*?\*\)|//[^\n]*|\{[^}]*\})*", re.S)
+_POU_KINDS = ("FUNCTION_BLOCK", "FUNCTION", "PROGRAM")
+_LANGUAGES = {"FBD": "FBD", "LD": "LD", "SFC": "SFC", "CFC": "CFC", "IL": "IL"}
+
+
+def is_twincat(path: str) -> bool:
+    """Whether `path` names a TwinCAT 3 PLC object file (by its suffix)."""
+    return path.lower().endswith(SUFFIXES)
+
+
+@dataclass
+class Rendered:
+    """The ST text of a TwinCAT file, laid out as the file is, and the names of the
+    global variable lists it declares, in order."""
+
+    text: str
+    gvl_names: list[str] = field(default_factory=list)
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+
+@dataclass
+class _Element:
+    tag: str
+    name: Optional[str]
+    start: int
+    kind: Optional[str] = None      # a POU's PROGRAM / FUNCTION_BLOCK / FUNCTION
+
+
+def render(text: str, path: str) -> Rendered:
+    """The ST of TwinCAT file `path` (its decoded `text`); see the module docstring."""
+    out: list[str] = []
+    rendered = Rendered("")
+    stack: list[_Element] = []
+    objects = 0
+    position = 0
+
+    def where(offset: int) -> Span:
+        line = text.count("\n", 0, offset) + 1
+        column = offset - (text.rfind("\n", 0, offset) + 1) + 1
+        return Span(path, line, column, line, column + 1)
+
+    def fail(offset: int, message: str) -> Rendered:
+        rendered.diagnostics.append(error("E009", where(offset), message))
+        return rendered
+
+    for m in _MARKUP.finditer(text):
+        out.append(_blank(text[position:m.start()]))
+        position = m.end()
+        if m.group("cdata") is not None:
+            parent = stack[-1].tag if stack else ""
+            if parent in ("Declaration", "ST"):
+                content = m.group("cdata")
+                out.append(" " * len("<![CDATA[") + content + " " * len("]]>"))
+                owner = _owner(stack)
+                if parent == "Declaration" and owner is not None and owner.tag == "POU":
+                    owner.kind = _pou_kind(content)
+            else:
+                out.append(_blank(m.group(0)))
+            continue
+        tag = m.group("tag")
+        if tag is None:                                 # a comment or the XML declaration
+            out.append(_blank(m.group(0)))
+            continue
+        name_match = _NAME_ATTRIBUTE.search(m.group("attrs") or "")
+        name = name_match.group(2) if name_match else None
+        glue = ""
+        if m.group("close"):
+            if not stack or all(e.tag != tag for e in stack):
+                return fail(m.start(), f"</{tag}> closes no open <{tag}>: the XML is broken")
+            if stack[-1].tag != tag:
+                line = text.count("\n", 0, stack[-1].start) + 1
+                return fail(m.start(), f"</{tag}> while <{stack[-1].tag}> (line {line}) is "
+                                       "still open: the XML is broken")
+            element = stack.pop()
+            glue = _closing_glue(element)
+            if element.tag == "POU" and element.kind is None:
+                return fail(element.start, f"POU {element.name or ''} declares no PROGRAM, "
+                                           "FUNCTION_BLOCK or FUNCTION")
+        else:
+            if not stack and tag != "TcPlcObject":
+                return fail(m.start(), f"this is not a TwinCAT PLC object (<{tag}> where "
+                                       "<TcPlcObject> should be)")
+            if tag in _LANGUAGES and stack and stack[-1].tag == "Implementation":
+                owner = _owner(stack)
+                what = f"{owner.tag} {owner.name}" if owner is not None and owner.name else tag
+                return fail(m.start(), f"{what} is written in {_LANGUAGES[tag]}; stplc runs "
+                                       "Structured Text (ST) only")
+            if tag == "Transition":
+                return fail(m.start(), "SFC transitions are not Structured Text; stplc runs "
+                                       "ST only")
+            if tag in _OBJECTS and len(stack) == 1:
+                objects += 1
+                if tag == "GVL":
+                    rendered.gvl_names.append(name or "")
+            element = _Element(tag, name, m.start())
+            glue = _opening_glue(element, stack)
+            if m.group("empty"):
+                glue = (glue + " " + _closing_glue(element)).strip()
+            else:
+                stack.append(element)
+        out.append(_placed(glue, m.group(0)))
+    out.append(_blank(text[position:]))
+    if stack:
+        return fail(stack[-1].start, f"<{stack[-1].tag}> is never closed: the file ends "
+                                     "inside it")
+    if not objects:
+        root = text.find("<TcPlcObject")
+        return fail(max(root, 0), "this TwinCAT file holds no POU, DUT, GVL or interface (Itf)")
+    rendered.text = "".join(out)
+    return rendered
+
+
+def _owner(stack: list[_Element]) -> Optional[_Element]:
+    """The innermost POU, method, property accessor, action or interface being read."""
+    for element in reversed(stack):
+        if element.tag in ("POU", "Method", "Property", "Get", "Set", "Action", "Itf", "DUT",
+                           "GVL"):
+            return element
+    return None
+
+
+def _pou_kind(declaration: str) -> Optional[str]:
+    """PROGRAM, FUNCTION_BLOCK or FUNCTION: the keyword that opens a POU's declaration."""
+    rest = declaration[_LEADING.match(declaration).end():]
+    word = re.match(r"[A-Za-z_]+", rest)
+    if word is None:
+        return None
+    upper = word.group(0).upper()
+    return upper if upper in _POU_KINDS else None
+
+
+def _opening_glue(element: _Element, stack: list[_Element]) -> str:
+    """What an opening tag stands for in the ST text."""
+    inside_property = bool(stack) and stack[-1].tag == "Property"
+    if element.tag in ("Get", "Set") and inside_property:
+        return element.tag.upper()
+    if element.tag == "Action":
+        return f"ACTION {element.name}:"
+    return ""
+
+
+def _closing_glue(element: _Element) -> str:
+    """The END_ keyword a closing tag stands for in the ST text."""
+    if element.tag == "POU" and element.kind is not None:
+        return f"END_{element.kind}"
+    return {"Method": "END_METHOD", "Property": "END_PROPERTY", "Get": "END_GET",
+            "Set": "END_SET", "Action": "END_ACTION", "Itf": "END_INTERFACE"}.get(element.tag, "")
+
+
+def _blank(markup: str) -> str:
+    """`markup` as spaces, its newlines kept (so the lines after it stay where they are)."""
+    return re.sub(r"[^\n]", " ", markup)
+
+
+def _placed(glue: str, markup: str) -> str:
+    """`glue` written where `markup` was: over its blanks where it fits on its first line,
+    else in front of them (the rest of that line then moves right by the difference)."""
+    blank = _blank(markup)
+    if not glue:
+        return blank
+    first_line = blank.split("\n", 1)[0]
+    if len(first_line) > len(glue):
+        return glue + blank[len(glue):]
+    return glue + " " + blank
