@@ -7,15 +7,16 @@ from pathlib import Path
 from typing import Iterable, Optional
 
 from .diagnostics import Diagnostic, error
-from .frontend.ast import CompilationUnit
+from .frontend.ast import CompilationUnit, ConfigDecl
 from .frontend.conditional import Defines
 from .frontend import twincat
 from .frontend.parser import parse_file
 from .semantics.checker import CheckedProgram, check
-from .source import SourceFile, Span
+from .source import SourceError, SourceFile, Span, read_source
 
-# What a directory's ST sources are: ST text, CODESYS 2.3 exports, TwinCAT 3 objects.
-ST_SUFFIXES = (".st", ".exp", *twincat.SUFFIXES)
+# What a directory's ST sources are: ST text, CODESYS 2.3 exports, TwinCAT 3 objects
+# and task objects.
+ST_SUFFIXES = (".st", ".exp", *twincat.SUFFIXES, twincat.TASK_SUFFIX)
 
 
 @dataclass
@@ -45,7 +46,7 @@ def expand_targets(targets: Iterable[str]) -> tuple[list[str], list[Diagnostic]]
             if not found:
                 diags.append(error("E004", Span(target, 1, 1, 1, 1),
                                    "this directory holds no ST files (.st, .EXP, or "
-                                   "TwinCAT's .TcPOU, .TcDUT, .TcGVL, .TcIO)"))
+                                   "TwinCAT's .TcPOU, .TcDUT, .TcGVL, .TcIO, .TcTTO)"))
             paths.extend(found)
         else:
             paths.append(target)
@@ -59,11 +60,26 @@ def load_program(targets: Iterable[str], defines: Optional[Defines] = None) -> L
     paths, diags = expand_targets(targets)
     result = LoadResult(diagnostics=diags)
     units: list[CompilationUnit] = []
+    task_files: list[SourceFile] = []
     for path in paths:
+        if path.lower().endswith(twincat.TASK_SUFFIX):
+            try:
+                task_files.append(read_source(path))
+                result.sources[path] = task_files[-1]
+            except SourceError as exc:
+                result.diagnostics.append(error(exc.code, exc.span, exc.message))
+            continue
         source, unit, file_diags = parse_file(path, defines)
         if source is not None:
             result.sources[path] = source
         result.diagnostics.extend(file_diags)
+        if unit is not None:
+            units.append(unit)
+    declared = any(isinstance(item, ConfigDecl) for unit in units for item in unit.items)
+    if task_files and not declared:
+        # TwinCAT's tasks, for a project that declares no CONFIGURATION of its own
+        unit, task_diags = twincat.task_configuration(task_files)
+        result.diagnostics.extend(task_diags)
         if unit is not None:
             units.append(unit)
     if units:

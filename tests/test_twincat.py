@@ -4,6 +4,7 @@ in the XML, global variable lists by name (`GVL.x`), and what is refused (E009).
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -54,11 +55,13 @@ def test_the_keywords_the_sections_leave_out_are_written_at_the_closing_tags():
     assert interface.split()[-1] == "END_INTERFACE" and "END_GET" in interface.split()
 
 
-def test_a_twincat_project_directory_checks_and_runs():
+def test_a_twincat_project_directory_checks_and_runs_in_its_task():
     result = load_program([str(LIFT)])
     assert [d for d in result.diagnostics] == []
-    r = stplc("run", str(LIFT), "--cycles", "8", "--dump-json")
+    # PlcTask.TcTTO: MAIN every 10 000 µs at priority 20
+    r = stplc("run", str(LIFT), "--duration", "80ms", "--dump-json")
     assert r.returncode == 0, r.stderr
+    assert re.search(r"\nPlcTask +20 +10ms +8 ", r.stderr), r.stderr
     state = json.loads(r.stdout)
     # up from floor 1 to the target 3, waits, is sent back to 1 at cycle 5
     assert state["MAIN"]["nMoves"] == 4 and state["MAIN"]["nFloor"] == 1
@@ -136,3 +139,39 @@ def test_a_file_that_is_no_plc_object_is_e009(tmp_path):
     (diag,) = load_program([str(path)]).diagnostics
     assert diag.code == "E009" and (diag.span.line, diag.span.column) == (2, 1)
     assert "not a TwinCAT PLC object" in diag.message
+
+
+def test_the_task_objects_are_left_to_a_configuration_the_project_declares(tmp_path):
+    shutil.copytree(LIFT, tmp_path / "Lift")
+    (tmp_path / "Lift" / "config.st").write_text(
+        "CONFIGURATION Own RESOURCE R ON PLC\n"
+        "    TASK Fast (INTERVAL := T#5ms, PRIORITY := 1);\n"
+        "    PROGRAM MAIN WITH Fast : MAIN;\n"
+        "END_RESOURCE END_CONFIGURATION\n")
+    r = stplc("run", str(tmp_path / "Lift"), "--duration", "20ms")
+    assert r.returncode == 0, r.stderr
+    assert re.search(r"\nFast +1 +5ms +4 ", r.stderr) and "PlcTask" not in r.stderr
+
+
+@pytest.mark.parametrize("task, message", [
+    ("<CycleTime>0</CycleTime>", "task PlcTask needs a <CycleTime> in µs"),
+    ("<Priority>20</Priority>", "task PlcTask needs a <CycleTime> in µs"),
+    ("<CycleTime>1000</CycleTime><Priority>high</Priority>",
+     "task PlcTask: <Priority> must be a whole number, not 'high'"),
+])
+def test_a_task_object_stplc_cannot_read_is_e009(tmp_path, task, message):
+    shutil.copytree(LIFT, tmp_path / "Lift")
+    (tmp_path / "Lift" / "PlcTask.TcTTO").write_text(
+        '<?xml version="1.0"?>\n<TcPlcObject>\n  <Task Name="PlcTask">\n    '
+        f"{task}\n    <PouCall><Name>MAIN</Name></PouCall>\n  </Task>\n</TcPlcObject>\n")
+    (diag,) = load_program([str(tmp_path / "Lift")]).diagnostics
+    assert diag.code == "E009" and message in diag.message
+    assert diag.span.file.endswith("PlcTask.TcTTO") and diag.span.line in (3, 4)
+
+
+def test_a_task_calling_an_unknown_program_is_located_in_the_task_object(tmp_path):
+    shutil.copytree(LIFT, tmp_path / "Lift")
+    task = tmp_path / "Lift" / "PlcTask.TcTTO"
+    task.write_text(task.read_text().replace("<Name>MAIN</Name>", "<Name>MIAN</Name>"))
+    r = stplc("check", str(tmp_path / "Lift"))
+    assert r.returncode == 1 and "PlcTask.TcTTO:8:13: error[E050]" in r.stdout, r.stdout

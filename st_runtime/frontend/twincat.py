@@ -16,6 +16,10 @@ A global variable list's name (`<GVL Name="GVL_Main">`) is returned beside the t
 the code reaches its variables as `GVL_Main.x` (see `semantics.namespaces`). A POU
 written in another language (FBD, LD, SFC, CFC, IL) is an E009 error, as is a file that
 is not a TwinCAT PLC object.
+
+The project's tasks (`.TcTTO` files: a cycle time in µs, a priority, the programs each
+calls) become one CONFIGURATION (`task_configuration`), for a project that declares
+none in ST.
 """
 
 from __future__ import annotations
@@ -25,9 +29,11 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 from ..diagnostics import Diagnostic, error
-from ..source import Span
+from ..source import SourceFile, Span
+from . import ast as A
 
 SUFFIXES = (".tcpou", ".tcdut", ".tcgvl", ".tcio")
+TASK_SUFFIX = ".tctto"
 _OBJECTS = ("POU", "DUT", "GVL", "Itf")
 
 _MARKUP = re.compile(r"<!\[CDATA\[(?P<cdata>.*?)\]\]>|<!--.*?-->|<\?.*?\?>"
@@ -199,3 +205,71 @@ def _placed(glue: str, markup: str) -> str:
     if len(first_line) > len(glue):
         return glue + blank[len(glue):]
     return glue + " " + blank
+
+
+# ---------------------------------------------------------------- tasks
+
+_TASK = re.compile(r"<Task\b[^>]*?\bName\s*=\s*([\"'])(?P<name>.*?)\1[^>]*>(?P<body>.*?)</Task>",
+                   re.S)
+_SETTING = re.compile(r"<(?P<key>CycleTime|Priority)>\s*(?P<value>[^<]*?)\s*</(?P=key)>")
+_POU_CALL = re.compile(r"<PouCall>\s*<Name>\s*(?P<name>[^<]*?)\s*</Name>", re.S)
+
+
+def task_configuration(sources: list[SourceFile]) -> tuple[Optional[A.CompilationUnit],
+                                                          list[Diagnostic]]:
+    """One CONFIGURATION with a TASK for each TwinCAT task object in `sources` (INTERVAL
+    its CycleTime, given in µs; PRIORITY its Priority) and each program it calls as a
+    program instance of the program's own name, as TwinCAT has them; every node located
+    in its task file. E009 for a task object stplc cannot read."""
+    tasks: list[A.TaskDecl] = []
+    programs: list[A.ProgramConfig] = []
+    diags: list[Diagnostic] = []
+    for source in sources:
+        text, path = source.text, source.path
+
+        def span(offset: int, length: int) -> Span:
+            line = text.count("\n", 0, offset) + 1
+            column = offset - (text.rfind("\n", 0, offset) + 1) + 1
+            return Span(path, line, column, line, column + length)
+
+        found = list(_TASK.finditer(text))
+        if not found:
+            diags.append(error("E009", span(0, 1), "this TwinCAT task object holds no <Task> "
+                                                   "with a Name"))
+            continue
+        for task in found:
+            name, body, at = task.group("name"), task.group("body"), task.start("name")
+            settings: dict[str, tuple[str, int]] = {}
+            for setting in _SETTING.finditer(body):
+                settings[setting.group("key")] = (setting.group("value"),
+                                                  task.start("body") + setting.start("value"))
+            cycle = settings.get("CycleTime")
+            if cycle is None or not cycle[0].isdigit() or int(cycle[0]) <= 0:
+                where = span(cycle[1], len(cycle[0])) if cycle else span(at, len(name))
+                diags.append(error("E009", where, f"task {name} needs a <CycleTime> in µs, "
+                                                  "a whole number above 0"))
+                continue
+            interval = A.DurationLiteral(f"T#{int(cycle[0])}us", span=span(cycle[1], len(cycle[0])))
+            entries = [("INTERVAL", interval)]
+            priority = settings.get("Priority")
+            if priority is not None:
+                if not priority[0].isdigit():
+                    diags.append(error("E009", span(priority[1], len(priority[0])),
+                                       f"task {name}: <Priority> must be a whole number, not "
+                                       f"'{priority[0]}'"))
+                    continue
+                entries.append(("PRIORITY", A.IntegerLiteral(
+                    priority[0], span=span(priority[1], len(priority[0])))))
+            tasks.append(A.TaskDecl(name, tuple(entries), span=span(at, len(name))))
+            for call in _POU_CALL.finditer(body):
+                program = call.group("name")
+                programs.append(A.ProgramConfig(
+                    program, name, program,
+                    span=span(task.start("body") + call.start("name"), len(program))))
+    if diags or not tasks:
+        return None, diags
+    first = tasks[0].span
+    config = A.ConfigDecl("TwinCAT", (), (), (A.ResourceDecl("PLC", None, (), tuple(tasks),
+                                                             tuple(programs), span=first),),
+                          span=first)
+    return A.CompilationUnit(first.file, (config,), span=first), []
