@@ -323,8 +323,10 @@ _DOCS: tuple[CodeDoc, ...] = (
         that field, a function block without that input, output, method, property or action,
         or an enumeration without that value. It is also reported for a block's internal VAR
         read from outside: IEC 61131-3 only exposes inputs, outputs, methods and properties
-        of an instance. Dereference a POINTER with ^ before '.', and check the member name
-        against the declaration (a TON has IN, PT, Q and ET).
+        of an instance; and for a PRIVATE method or property used outside its block, or a
+        PROTECTED one outside the block and those that extend it. Dereference a POINTER
+        with ^ before '.', and check the member name against the declaration (a TON has
+        IN, PT, Q and ET).
         """, """
         PROGRAM Main
         VAR
@@ -368,6 +370,34 @@ _DOCS: tuple[CodeDoc, ...] = (
         END_PROGRAM
         """),
     # ------------------------------------------------------------ types and assignments
+    _doc("E016", "ABSTRACT, FINAL or IMPLEMENTS rule broken", """
+        A function block that IMPLEMENTS an interface must implement every method and
+        property of it (and of the interfaces it extends), and one that EXTENDS an ABSTRACT
+        block every ABSTRACT method and property it inherits, unless it is ABSTRACT itself.
+        An ABSTRACT method belongs to an ABSTRACT block, an ABSTRACT block has no instances
+        of its own (a VAR_IN_OUT, REFERENCE TO or POINTER TO it is fine), a FINAL block is
+        not extended and a FINAL method not overridden. CODESYS and TwinCAT refuse all of
+        these; the missing method would otherwise be a fault at the first call.
+        """, """
+        INTERFACE I_Axis
+        METHOD Home : BOOL
+        END_METHOD
+        END_INTERFACE
+
+        FUNCTION_BLOCK FB_Axis IMPLEMENTS I_Axis
+        END_FUNCTION_BLOCK
+        """, """
+        INTERFACE I_Axis
+        METHOD Home : BOOL
+        END_METHOD
+        END_INTERFACE
+
+        FUNCTION_BLOCK FB_Axis IMPLEMENTS I_Axis
+        METHOD Home : BOOL
+            Home := TRUE;
+        END_METHOD
+        END_FUNCTION_BLOCK
+        """),
     _doc("E020", "type mismatch in assignment", """
         The value on the right of ':=' (or an initial value) has a type that cannot be
         stored in the variable on the left. IEC 61131-3 only converts implicitly where no

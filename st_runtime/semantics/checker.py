@@ -215,6 +215,13 @@ class Checker:
                 continue
             if decl.location is not None:
                 self._check_location(decl, sym.type)
+            instance = T.strip(sym.type)
+            if isinstance(instance, T.PouInstanceType) and \
+                    "ABSTRACT" in _modifiers(instance.pou.decl) and \
+                    block.section not in ("VAR_IN_OUT", "VAR_EXTERNAL"):
+                self.err("E016", decl.span, f"'{decl.name}' is an instance of {instance.pou.name}"
+                         ", which is ABSTRACT", "declare an instance of a function block that "
+                         "extends it, or a REFERENCE TO / POINTER TO it")
             if fb_init_arguments(sym):
                 self._check_fb_init_arguments(sym, ctx)
             self._check_variable_length(decl, sym.type, block.section)
@@ -280,9 +287,80 @@ class Checker:
                 self.err("E001", m.body[0].span,
                          f"interface method '{m.name}' cannot have a body")
 
+    def _check_object_rules(self, pou: PouSymbol) -> None:
+        """E016: what ABSTRACT, FINAL and IMPLEMENTS ask of a function block. A FINAL one
+        is not extended and a FINAL method not overridden; ABSTRACT methods belong to
+        ABSTRACT blocks; a block that is not ABSTRACT implements every method and property
+        of its interfaces and every ABSTRACT method it inherits."""
+        decl: A.PouDecl = pou.decl
+        base = pou.base
+        if base is not None and "FINAL" in _modifiers(base.decl):
+            self.err("E016", decl.span, f"{base.name} is FINAL: {pou.name} cannot extend it")
+        for method in pou.methods.values():
+            inherited = base.method(method.name) if base is not None else None
+            if inherited is not None and inherited.owner is not None and \
+                    inherited.owner.kind == "FUNCTION_BLOCK" and \
+                    "FINAL" in _modifiers(inherited.decl):
+                self.err("E016", method.span, f"method {inherited.owner.name}.{method.name} "
+                         f"is FINAL: {pou.name} cannot override it")
+        if "ABSTRACT" in _modifiers(decl):
+            return
+        for member in (*pou.methods.values(), *pou.properties.values()):
+            if "ABSTRACT" in _modifiers(member.decl):
+                self.err("E016", member.decl.span, f"{member.name} is ABSTRACT, but "
+                         f"{pou.name} is not", f"declare FUNCTION_BLOCK ABSTRACT {pou.name}, "
+                         "or give it an implementation")
+        for required, kind in self._required_members(pou):
+            if not self._implemented(pou, required.name, kind):
+                where = required.owner.name if required.owner is not None else "?"
+                self.err("E016", decl.span, f"{pou.name} does not implement the {kind} "
+                         f"{where}.{required.name}",
+                         f"{'declare' if kind == 'method' else 'add'} {kind.upper()} "
+                         f"{required.name} in {pou.name}, or make it ABSTRACT")
+
+    def _required_members(self, pou: PouSymbol) -> list[tuple[Any, str]]:
+        """The methods and properties `pou` must implement: those of every interface it
+        or a base implements (interfaces they extend included), and the ABSTRACT methods
+        and properties of its bases."""
+        required: list[tuple[Any, str]] = []
+        seen: set[int] = set()
+        stack: list[PouSymbol] = []
+        fb: Optional[PouSymbol] = pou
+        while fb is not None:
+            stack.extend(fb.interfaces)
+            if fb is not pou and "ABSTRACT" in _modifiers(fb.decl):
+                required += [(m, "method") for m in fb.methods.values()
+                             if "ABSTRACT" in _modifiers(m.decl)]
+                required += [(p, "property") for p in fb.properties.values()
+                             if "ABSTRACT" in _modifiers(p.decl)]
+            fb = fb.base
+        while stack:
+            interface = stack.pop()
+            if id(interface) in seen:
+                continue
+            seen.add(id(interface))
+            required += [(m, "method") for m in interface.methods.values()]
+            required += [(p, "property") for p in interface.properties.values()]
+            stack.extend(interface.interfaces)
+        return required
+
+    @staticmethod
+    def _implemented(pou: PouSymbol, name: str, kind: str) -> bool:
+        """Whether `pou` or a base FB has a method (property) `name` that is not ABSTRACT."""
+        key = name.upper()
+        fb: Optional[PouSymbol] = pou
+        while fb is not None:
+            found = (fb.methods if kind == "method" else fb.properties).get(key)
+            if found is not None and "ABSTRACT" not in _modifiers(found.decl):
+                return True
+            fb = fb.base
+        return False
+
     def _check_pou(self, pou: PouSymbol) -> None:
         decl: A.PouDecl = pou.decl
         fb = pou if pou.kind == "FUNCTION_BLOCK" else None
+        if fb is not None:
+            self._check_object_rules(pou)
         ctx = Context(pou, fb, in_function=pou.kind == "FUNCTION")
         if pou.kind == "FUNCTION":
             ctx.result_name, ctx.result_type = pou.name.upper(), pou.return_type
@@ -1109,10 +1187,12 @@ class Checker:
             return v.type
         prop = pou.property(e.name)
         if prop is not None:
+            self._check_access(e, prop.decl, prop.owner, ctx)
             self.symbols[id(e)] = prop
             return prop.type
         method = pou.method(e.name)
         if method is not None:
+            self._check_access(e, method.decl, method.owner, ctx)
             self.symbols[id(e)] = method
             return T.VOID
         if e.name.upper() in pou.actions:
@@ -1125,6 +1205,21 @@ class Checker:
         self.err("E014", e.span, f"{pou.name} has no member '{e.name}'",
                  *did_you_mean(e.name, pou.member_names()))
         return T.ERROR
+
+    def _check_access(self, e: A.Member, decl: Any, owner: Optional[PouSymbol],
+                      ctx: Context) -> None:
+        """E014 for a PRIVATE method or property used outside its FB, or a PROTECTED one
+        outside its FB and the FBs that extend it (INTERNAL and PUBLIC are visible)."""
+        modifiers = {m.upper() for m in getattr(decl, "modifiers", ())}
+        if owner is None or not modifiers & {"PRIVATE", "PROTECTED"}:
+            return
+        here = ctx.fb
+        if "PRIVATE" in modifiers and here is not owner:
+            self.err("E014", e.span, f"'{e.name}' is PRIVATE to {owner.name}",
+                     "only the function block's own code may use it")
+        elif "PROTECTED" in modifiers and not (here is not None and here.derives_from(owner)):
+            self.err("E014", e.span, f"'{e.name}' is PROTECTED in {owner.name}",
+                     f"only {owner.name} and the function blocks that extend it may use it")
 
     def _bit_access(self, e: A.BitAccess, ctx: Context, expected: Any) -> T.Type:
         base = self.expr(e.base, ctx)
@@ -1601,6 +1696,12 @@ _GLOBAL_POU = PouSymbol("GLOBAL", "<globals>", Span("<globals>", 0, 0, 0, 0))
 # 61131-3 execution control) unless the POU declares variables of these names.
 _EXECUTION_CONTROL = {name: VarSymbol(name, T.BOOL, section, _GLOBAL_POU.span)
                       for name, section in (("EN", "VAR_INPUT"), ("ENO", "VAR_OUTPUT"))}
+
+
+def _modifiers(decl: Any) -> set[str]:
+    """The modifiers (ABSTRACT, FINAL, PRIVATE, ...) of a POU, method or property
+    declaration, upper-case."""
+    return {m.upper() for m in getattr(decl, "modifiers", ())}
 
 
 def _a(t: T.Type, capital: bool = False) -> str:
