@@ -209,43 +209,31 @@ END_CONFIGURATION
 """
 
 
-def test_an_endless_loop_ends_on_its_task_watchdog_the_same_every_run(tmp_path):
-    """In virtual time the task's watchdog fires in modelled time, at 50 ms of the scan,
-    not after a second of host time (the wall-clock watchdog, which left counters and
-    trace lengths that depended on the host's speed)."""
+@pytest.mark.parametrize("limit, fault, ticks", [
+    # the task's own watchdog: at 50 ms of the scan, located at the TASK declaration
+    (("--task-watchdog", "Cyc=50ms"), ":16:10: fault: watchdog of task Cyc: the scan has run "
+     "longer than its 50.000 ms watchdog and is still running", 6),
+    # no watchdog of its own: `--watchdog` (200 ms) of modelled time, at the loop's statement
+    (("--watchdog", "200ms"), ":8:3: fault: watchdog: the scan of task Cyc has run longer "
+     "than 0.2 s of modelled time and is still running", 21),
+], ids=["task watchdog", "default limit"])
+def test_an_endless_loop_ends_in_modelled_time_the_same_every_run(tmp_path, limit, fault,
+                                                                  ticks):
+    """In virtual time the watchdog fires in modelled time, not after a second of host
+    time (the wall-clock watchdog, which left counters and trace lengths that depended
+    on the host's speed): the same state and trace every run."""
     path = tmp_path / "endless.st"
     path.write_text(ENDLESS_IN_A_TASK)
     runs = []
     for k in range(2):
         trace = tmp_path / f"t{k}.csv"
-        r = stplc("run", str(path), "--duration", "10s", "--task-watchdog", "Cyc=50ms",
-                  "--dump-json", "--trace", str(trace))
+        r = stplc("run", str(path), "--duration", "10s", *limit, "--dump-json",
+                  "--trace", str(trace))
         assert r.returncode == 2, r.stderr
-        assert f"{path}:16:10: fault: watchdog of task Cyc: the scan has run longer than " \
-               "its 50.000 ms watchdog and is still running" in r.stderr
+        assert f"{path}{fault}" in r.stderr
         runs.append((r.stdout, trace.read_bytes()))
     assert runs[0] == runs[1]
-    assert json.loads(runs[0][0])["GLOBALS"]["ticks"] == 6     # at 0, 10, ... 50 ms
-
-
-def test_an_endless_loop_without_a_task_watchdog_ends_on_the_default_limit_the_same_every_run(
-        tmp_path):
-    """A task with no watchdog of its own: the scan faults at `--watchdog` (here 200 ms)
-    of modelled time, at the loop's statement, with the same counters and trace every
-    run (the wall-clock watchdog alone stopped it wherever the host had got to)."""
-    path = tmp_path / "endless.st"
-    path.write_text(ENDLESS_IN_A_TASK)
-    runs = []
-    for k in range(2):
-        trace = tmp_path / f"t{k}.csv"
-        r = stplc("run", str(path), "--duration", "10s", "--watchdog", "200ms",
-                  "--dump-json", "--trace", str(trace))
-        assert r.returncode == 2, r.stderr
-        assert f"{path}:8:3: fault: watchdog: the scan of task Cyc has run longer than " \
-               "0.2 s of modelled time and is still running" in r.stderr
-        runs.append((r.stdout, trace.read_bytes()))
-    assert runs[0] == runs[1]
-    assert json.loads(runs[0][0])["GLOBALS"]["ticks"] == 21     # at 0, 10, ... 200 ms
+    assert json.loads(runs[0][0])["GLOBALS"]["ticks"] == ticks     # at 0, 10, ... ms
 
 
 def test_one_scan_longer_than_watchdog_times_sensitivity_faults_at_once(tmp_path):
