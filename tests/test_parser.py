@@ -306,6 +306,19 @@ def test_methods_and_properties_written_after_their_function_block_are_attached(
     assert d.code == "E001" and d.span.line == 2 and "must follow the FUNCTION_BLOCK" in d.message
 
 
+def test_twincats_header_semicolon_and_trailing_argument_comma_are_accepted():
+    unit = parse("FUNCTION F : INT;\nVAR_INPUT a : INT; END_VAR\nF := a;\nEND_FUNCTION\n"
+                 "FUNCTION_BLOCK B\nMETHOD M : BOOL;\nVAR_INPUT n : INT; END_VAR\nM := TRUE;\n"
+                 "END_METHOD\nPROPERTY P : INT;\nGET P := 1; END_GET\nEND_PROPERTY\n"
+                 "END_FUNCTION_BLOCK\n")
+    function, block = unit.items
+    assert [b.section for b in function.var_blocks] == ["VAR_INPUT"] and len(function.body) == 1
+    assert block.methods[0].var_blocks[0].section == "VAR_INPUT"
+    assert block.properties[0].getter is not None
+    call = expr("f(a := 1, b := 2, )")
+    assert [a.name for a in call.args] == ["a", "b"]
+
+
 def test_spans_locate_nodes():
     unit = parse("PROGRAM P\nVAR x : INT; END_VAR\n  x := x + 1;\nEND_PROGRAM")
     stmt = unit.items[0].body[0]

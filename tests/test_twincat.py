@@ -114,6 +114,9 @@ def test_an_unknown_variable_of_a_list_is_named_with_the_list(tmp_path):
 @pytest.mark.parametrize("body, message", [
     ('<POU Name="P"><Declaration><![CDATA[PROGRAM P]]></Declaration><Implementation>'
      '<FBD><network /></FBD></Implementation></POU>', "POU P is written in FBD"),
+    ('<POU Name="P"><Declaration><![CDATA[PROGRAM P]]></Declaration><Action Name="A">'
+     '<Implementation><NWL><XmlArchive /></NWL></Implementation></Action></POU>',
+     "Action A is written in FBD, LD or IL (a network list)"),
     ('<POU Name="P"><Declaration><![CDATA[PROGRAM P]]></Declaration><Implementation>'
      '<ST><![CDATA[]]></ST></Implementation>', "</TcPlcObject> while <POU> (line 3) is "
      "still open"),

@@ -765,6 +765,8 @@ class Generator:
         callee = self.program.symbol_of(c.callee)
         if isinstance(callee, PouSymbol) and callee.kind in ("FUNCTION", "METHOD", "PROGRAM"):
             pou = callee
+        elif isinstance(callee, ActionRef):
+            pou = callee.pou           # an action given its block's inputs (TwinCAT)
         else:
             t = self.program.types.get(id(c.callee))
             s = T.strip(t) if t is not None else None
@@ -2272,6 +2274,8 @@ class Generator:
         if isinstance(callee_sym, ActionRef):
             target = "self" if isinstance(c.callee, A.Name) else self.expr(c.callee.base, scope).text
             text = f"{target}.a__{callee_sym.action.name}()"
+            if c.args and indent is not None:   # TwinCAT: the block's inputs, then the action
+                return self._instance_call(c, target, callee_sym.pou, text, scope, indent)
             if indent is not None:
                 self.emit(indent, text)
             return Code(text)
@@ -2298,6 +2302,12 @@ class Generator:
             base_cls = self.pou_class_ref(pou)
             self.emit(indent, f"{base_cls}.body__(self)")
             return Code("None")
+        return self._instance_call(c, inst, pou, f"{inst}.body__()", scope, indent)
+
+    def _instance_call(self, c: A.Call, inst: str, pou: PouSymbol, run: str, scope: Scope,
+                       indent: int) -> Code:
+        """A call of FB (or program) instance `inst`: its EN, the inputs set, `run` (its
+        body, or one of its actions), its ENO and the outputs read."""
         enabled = self._enable(c, pou, scope, indent)
         if enabled is not None:
             self.emit(indent, f"if {enabled}:")
@@ -2316,7 +2326,7 @@ class Generator:
             self.emit(indent + bool(enabled), f"{inst}.{py_name(param.name)} = {value_text}")
             for bound, value in self._bounds_arguments(a.value, param, scope).items():
                 self.emit(indent + bool(enabled), f"{inst}.{bound} = {value}")
-        self.emit(indent + bool(enabled), f"{inst}.body__()")
+        self.emit(indent + bool(enabled), run)
         self._store_eno(c, pou, enabled, scope, indent)
         for a, param in outputs:
             value = Code(f"{inst}.{py_name(param.name)}", _magnitude(param.type), True)
@@ -2504,7 +2514,8 @@ class Generator:
         named = any(a.name is not None for a in c.args)
         out: list[tuple[Code, T.Type]] = []
         if named:
-            by_name = {a.name.upper(): a for a in c.args if a.name is not None}
+            by_name = {given.name: a for a in c.args if a.name is not None
+                       and (given := SL.parameter_named(params, a.name)) is not None}
             for p in params:
                 a = by_name.get(p.name)
                 if a is not None and a.value is not None:

@@ -43,7 +43,10 @@ _NAME_ATTRIBUTE = re.compile(r"""\bName\s*=\s*(["'])(.*?)\1""")
 # Comments, pragmas and blanks before the keyword that opens a POU's declaration.
 _LEADING = re.compile(r"(?:\s+|\(\*.*?\*\)|//[^\n]*|\{[^}]*\})*", re.S)
 _POU_KINDS = ("FUNCTION_BLOCK", "FUNCTION", "PROGRAM")
-_LANGUAGES = {"FBD": "FBD", "LD": "LD", "SFC": "SFC", "CFC": "CFC", "IL": "IL"}
+# The implementation elements that are not ST (TwinCAT keeps FBD, LD and IL networks as an
+# <NWL>, a network list).
+_LANGUAGES = {"FBD": "FBD", "LD": "LD", "SFC": "SFC", "CFC": "CFC", "IL": "IL",
+              "NWL": "FBD, LD or IL (a network list)"}
 
 
 def is_twincat(path: str) -> bool:

@@ -891,7 +891,8 @@ class Checker:
             if isinstance(sym, VarSymbol):
                 if sym.constant:
                     self.err("E022", e.span, f"'{e.name}' is a CONSTANT")
-                elif sym.section == "VAR_INPUT" and ctx.in_function and sym.owner is ctx.pou:
+                elif sym.section == "VAR_INPUT" and ctx.in_function and sym.owner is ctx.pou \
+                        and not _is_reference_variable(sym):      # `r := v` writes the referent
                     self.err("E023", e.span, f"'{e.name}' is a VAR_INPUT of function "
                              f"{ctx.pou.name} and cannot be assigned")
             elif isinstance(sym, PropertySymbol):
@@ -925,8 +926,9 @@ class Checker:
 
     def _check_base_writable(self, base: A.Expr, ctx: Context) -> None:
         t = self.types.get(id(base))
-        if isinstance(t, T.PointerType) or isinstance(base, A.Deref):
-            return
+        if isinstance(t, T.PointerType) or isinstance(base, A.Deref) or \
+                _is_reference_variable(self.symbols.get(id(base))):
+            return      # what a pointer or a REFERENCE TO input reaches is not the input
         self._check_writable(base, ctx)
 
     def _inside(self, base: A.Expr, ctx: Context) -> bool:
@@ -1382,7 +1384,7 @@ class Checker:
             var = self._lookup_var(key, ctx)
             if var is None and key in ctx.pou.actions:
                 self.symbols[id(callee)] = ActionRef(ctx.pou, ctx.pou.actions[key])
-                return self._no_args(c, f"action {callee.name}")
+                return self._action_args(ctx.pou, c, ctx)
             if var is None:
                 pou = self.scope.pous.get(key)
                 if pou is not None and pou.kind == "FUNCTION":
@@ -1426,7 +1428,7 @@ class Checker:
             self._check_args(sym, c.args, c.span, ctx, is_function=True)
             return sym.return_type
         if isinstance(sym, ActionRef):
-            return self._no_args(c, f"action {sym.action.name}")
+            return self._action_args(sym.pou, c, ctx)
         ct = _through_reference(T.strip(callee_type))
         if isinstance(ct, T.PouInstanceType) and ct.pou.kind in ("FUNCTION_BLOCK", "PROGRAM"):
             self._check_args(ct.pou, c.args, c.span, ctx, is_function=False)
@@ -1434,6 +1436,17 @@ class Checker:
         self.err("E015", callee.span, f"'{_text(callee)}' is {_a(callee_type)}, which cannot be called")
         self._type_args(c, ctx)
         return T.ERROR
+
+    def _action_args(self, pou: PouSymbol, c: A.Call, ctx: Context) -> T.Type:
+        """An action called with arguments: as TwinCAT has it, the inputs and outputs of
+        the block it belongs to, set before and read after the action (E030 for a
+        FUNCTION's action, whose inputs exist only while the function runs)."""
+        if not c.args:
+            return T.VOID
+        if pou.kind == "FUNCTION":
+            return self._no_args(c, f"an action of function {pou.name}")
+        self._check_args(pou, c.args, c.span, ctx, is_function=False)
+        return T.VOID
 
     def _no_args(self, c: A.Call, what: str) -> T.Type:
         if c.args:
@@ -1562,16 +1575,16 @@ class Checker:
                 params.append(stdlib.Param(f"{base}{first_n + 1 + k}", last.constraint, last.shared))
         bound: list[tuple[stdlib.Param, A.Argument]] = []
         if named:
-            by_name = {p.name: p for p in params}
             for a in args:
-                p = by_name.get(a.name.upper())
+                p = stdlib.parameter_named(params, a.name)
                 if p is None:
                     self.err("E031", a.span, f"{f.name} has no parameter '{a.name}'",
                              *did_you_mean(a.name, [p.name for p in params]))
                     self.expr(a.value, ctx) if a.value is not None else None
                     continue
                 bound.append((p, a))
-            missing = [p.name for p in params if p.name not in {a.name.upper() for a in named}]
+            given = {p.name for p, _ in bound}
+            missing = [p.name for p in params if p.name not in given]
             if missing:
                 self.err("E030", c.span, f"{f.name} needs {', '.join(missing)}")
         else:
@@ -1696,6 +1709,12 @@ _GLOBAL_POU = PouSymbol("GLOBAL", "<globals>", Span("<globals>", 0, 0, 0, 0))
 # 61131-3 execution control) unless the POU declares variables of these names.
 _EXECUTION_CONTROL = {name: VarSymbol(name, T.BOOL, section, _GLOBAL_POU.span)
                       for name, section in (("EN", "VAR_INPUT"), ("ENO", "VAR_OUTPUT"))}
+
+
+def _is_reference_variable(sym: Any) -> bool:
+    """Whether `sym` is a variable declared REFERENCE TO something."""
+    return isinstance(sym, VarSymbol) and isinstance(sym.type, T.PointerType) and \
+        sym.type.kind == "REFERENCE"
 
 
 def _modifiers(decl: Any) -> set[str]:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Optional
+from typing import Iterable, Optional
 
 from . import types as T
 
@@ -23,6 +23,7 @@ class Param:
     name: str
     constraint: str
     shared: bool = False
+    aliases: tuple[str, ...] = ()    # other names a formal argument may give it (CODESYS's)
 
 
 @dataclass(frozen=True, slots=True)
@@ -37,12 +38,22 @@ class StdFunction:
 
 
 def _fn(name: str, spec: str, result: str, extensible: bool = False) -> StdFunction:
-    """`spec` lists parameters as NAME:CONSTRAINT, a `*` before the constraint marks it shared."""
+    """`spec` lists parameters as NAME:CONSTRAINT, a `*` before the constraint marks it
+    shared; NAME|OTHER gives the parameter a second name."""
     params = []
     for item in spec.split():
-        pname, constraint = item.split(":")
-        params.append(Param(pname, constraint.lstrip("*"), constraint.startswith("*")))
+        names, constraint = item.split(":")
+        pname, *aliases = names.split("|")
+        params.append(Param(pname, constraint.lstrip("*"), constraint.startswith("*"),
+                            tuple(aliases)))
     return StdFunction(name, tuple(params), result, extensible)
+
+
+def parameter_named(params: Iterable[Param], name: str) -> Optional[Param]:
+    """The parameter a formal argument `name` gives (any case): by its IEC name or by the
+    name CODESYS and TwinCAT give it (`CONCAT(STR1 := a, STR2 := b)` is IN1, IN2)."""
+    key = name.upper()
+    return next((p for p in params if p.name == key or key in p.aliases), None)
 
 
 _TABLE = [
@@ -68,15 +79,15 @@ _TABLE = [
     *[_fn(n, "IN1:*ANY_ELEMENTARY IN2:*ANY_ELEMENTARY", "BOOL", True)
       for n in ("GT", "GE", "EQ", "LE", "LT")],
     _fn("NE", "IN1:*ANY_ELEMENTARY IN2:*ANY_ELEMENTARY", "BOOL"),
-    _fn("LEN", "IN:ANY_STRING", "INT"),
-    _fn("LEFT", "IN:*ANY_STRING L:ANY_INT", "T"),
-    _fn("RIGHT", "IN:*ANY_STRING L:ANY_INT", "T"),
-    _fn("MID", "IN:*ANY_STRING L:ANY_INT P:ANY_INT", "T"),
-    _fn("CONCAT", "IN1:*ANY_STRING IN2:*ANY_STRING", "T", True),
-    _fn("INSERT", "IN1:*ANY_STRING IN2:*ANY_STRING P:ANY_INT", "T"),
-    _fn("DELETE", "IN:*ANY_STRING L:ANY_INT P:ANY_INT", "T"),
-    _fn("REPLACE", "IN1:*ANY_STRING IN2:*ANY_STRING L:ANY_INT P:ANY_INT", "T"),
-    _fn("FIND", "IN1:*ANY_STRING IN2:*ANY_STRING", "INT"),
+    _fn("LEN", "IN|STR:ANY_STRING", "INT"),
+    _fn("LEFT", "IN|STR:*ANY_STRING L|SIZE:ANY_INT", "T"),
+    _fn("RIGHT", "IN|STR:*ANY_STRING L|SIZE:ANY_INT", "T"),
+    _fn("MID", "IN|STR:*ANY_STRING L|LEN:ANY_INT P|POS:ANY_INT", "T"),
+    _fn("CONCAT", "IN1|STR1:*ANY_STRING IN2|STR2:*ANY_STRING", "T", True),
+    _fn("INSERT", "IN1|STR1:*ANY_STRING IN2|STR2:*ANY_STRING P|POS:ANY_INT", "T"),
+    _fn("DELETE", "IN|STR:*ANY_STRING L|LEN:ANY_INT P|POS:ANY_INT", "T"),
+    _fn("REPLACE", "IN1|STR1:*ANY_STRING IN2|STR2:*ANY_STRING L:ANY_INT P:ANY_INT", "T"),
+    _fn("FIND", "IN1|STR1:*ANY_STRING IN2|STR2:*ANY_STRING", "INT"),
     _fn("TRUNC", "IN:ANY_REAL", "DINT"),
     _fn("ADD_TIME", "IN1:TIME IN2:TIME", "TIME"),
     _fn("SUB_TIME", "IN1:TIME IN2:TIME", "TIME"),
