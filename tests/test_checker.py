@@ -345,3 +345,26 @@ def test_findings_of_the_catalogue_review():
     assert all_codes("i : INT;", "CASE i OF 1..5: ; 3: ; 4..9: ; 10: ; END_CASE") == ["W004", "W004"]
     extra = "FUNCTION_BLOCK Acc VAR_IN_OUT total : INT; END_VAR total := total + 1; END_FUNCTION_BLOCK"
     assert errors("a : Acc; n : INT;", "a(total := n); a();", extra) == ["E033"]
+
+
+def test_local_constants_may_size_arrays_declared_before_them_and_count_as_used():
+    text = """FUNCTION_BLOCK FB_Buffer
+VAR
+    items : ARRAY[1..MAX_ITEMS] OF INT;
+    bytes : ARRAY[0..MAX_BYTES] OF BYTE;
+END_VAR
+VAR CONSTANT
+    MAX_ITEMS : INT := 10;
+    MAX_BYTES : INT := MAX_ITEMS * 2 - 1;
+END_VAR
+    items[10] := 5;
+    bytes[19] := 1;
+END_FUNCTION_BLOCK
+"""
+    assert diagnose(text) == []
+    assert codes(text.replace("items[10]", "items[11]")) == ["E029"]
+
+
+def test_sizeof_takes_a_type_as_well_as_a_variable():
+    assert errors("n : UDINT; e : ST_E;", "n := SIZEOF(ST_E) + SIZEOF(LREAL) + SIZEOF(e);",
+                  "TYPE ST_E : STRUCT a : DINT; b : INT; END_STRUCT END_TYPE\n") == []

@@ -2525,7 +2525,19 @@ class Generator:
                 out.append((self.expr(a.value, scope), self.program.type_of(a.value)))
         return out
 
+    def _sizeof(self, c: A.Call, scope: Scope) -> Code:
+        """SIZEOF of a variable or of a type (whose name the checker typed as it)."""
+        value = c.args[0].value
+        t = T.strip(self.program.type_of(value))
+        if _variable_dims(t):
+            counts = [f"({hi} - {lo} + 1)" for lo, hi in
+                      (self._dim_bounds(value, k, scope) for k in range(len(t.dims)))]
+            return Code(f"{' * '.join(counts)} * {_size_of(t.element)}", 32, nonneg=True)
+        return Code(repr(_size_of(t)), 16, True)
+
     def _std_call(self, f: SL.StdFunction, c: A.Call, scope: Scope) -> Code:
+        if f.name == "SIZEOF":     # nothing to evaluate: SIZEOF(ST_Event) names a type
+            return self._sizeof(c, scope)
         t = self.program.types.get(id(c), T.VOID)
         params = list(f.params)
         if f.extensible and len(c.args) > len(params):
@@ -2602,14 +2614,6 @@ class Generator:
         if name == "CONCAT_DATE_TOD":
             fn = self.helper("sf__concat_date_tod", "SF.concat_date_tod")
             return Code(f"{fn}({', '.join(texts)})", 32, nonneg=True)
-        if name == "SIZEOF":
-            value = c.args[0].value
-            t = T.strip(self.program.type_of(value))
-            if _variable_dims(t):
-                counts = [f"({hi} - {lo} + 1)" for lo, hi in
-                          (self._dim_bounds(value, k, scope) for k in range(len(t.dims)))]
-                return Code(f"{' * '.join(counts)} * {_size_of(t.element)}", 32, nonneg=True)
-            return Code(repr(_size_of(t)), 16, True)
         if name in ("LOWER_BOUND", "UPPER_BOUND"):
             _, array, k = self._bound_call(c)
             low, high = self._dim_bounds(array, k, scope)

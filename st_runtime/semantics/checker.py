@@ -1398,6 +1398,8 @@ class Checker:
                 std = stdlib.STANDARD_FUNCTIONS.get(key)
                 if std is not None:
                     self.symbols[id(callee)] = std
+                    if key == "SIZEOF" and self._sizeof_of_type(c, ctx):
+                        return T.UDINT
                     return self._check_std_call(std, c, ctx)
                 conv = stdlib.conversion(key)
                 if conv is not None:
@@ -1436,6 +1438,27 @@ class Checker:
         self.err("E015", callee.span, f"'{_text(callee)}' is {_a(callee_type)}, which cannot be called")
         self._type_args(c, ctx)
         return T.ERROR
+
+    def _sizeof_of_type(self, c: A.Call, ctx: Context) -> bool:
+        """`SIZEOF(ST_Event)`, `SIZEOF(LREAL)`: SIZEOF of a type, as CODESYS and TwinCAT
+        allow; the argument is typed as that type. False when the argument is no type
+        name (a variable, or anything else: the usual check follows)."""
+        if len(c.args) != 1 or c.args[0].name is not None:
+            return False
+        arg = c.args[0].value
+        if type(arg) is not A.Name or self._lookup_var(arg.name, ctx) is not None:
+            return False
+        key = arg.name.upper()
+        named = self.scope.types.get(key) or T.ELEMENTARY.get(key)
+        if named is None:
+            pou = self.scope.pous.get(key)
+            named = T.PouInstanceType(pou) if pou is not None and \
+                pou.kind == "FUNCTION_BLOCK" else None
+        if named is None:
+            return False
+        self.types[id(arg)] = named
+        self.types[id(c.args[0])] = named
+        return True
 
     def _action_args(self, pou: PouSymbol, c: A.Call, ctx: Context) -> T.Type:
         """An action called with arguments: as TwinCAT has it, the inputs and outputs of

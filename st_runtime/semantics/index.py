@@ -204,6 +204,8 @@ class Indexer:
         self._pending_consts: dict[int, A.Expr] = {}
         self._global_constants: dict[str, A.Expr] = {}
         self._evaluating: set[str] = set()
+        # (POU, name) of the constants array bounds used before the POU's were indexed
+        self._used_before_indexed: list[tuple[PouSymbol, str]] = []
 
     # ---------------------------------------------------------------- entry point
 
@@ -231,6 +233,9 @@ class Indexer:
                 self._declare_direct_address(location)
         for pou in list(self.scope.pous.values()):
             self._fill_pou(pou)
+        for pou, key in self._used_before_indexed:
+            if key in pou.vars:
+                pou.vars[key].used = True
         return self.scope
 
     # ---------------------------------------------------------------- registration
@@ -430,12 +435,16 @@ class Indexer:
             key = e.name.upper()
             sym = (owner.var(key) if owner is not None else None) or self.scope.globals.get(key)
             if sym is not None:
+                sym.used = True        # a constant used only in array bounds is used
                 return self.constant_of(sym)
-            pending = self._global_constants.get(key)
+            declared = _declared_constant(owner, key)
+            if declared is not None:
+                self._used_before_indexed.append(declared[0:2])
+            pending = declared[2] if declared is not None else self._global_constants.get(key)
             if pending is not None and key not in self._evaluating:
                 self._evaluating.add(key)   # guards against `A := B; B := A`
                 try:
-                    return const_int(pending, lambda x: self._const_name(x, None))
+                    return const_int(pending, lambda x: self._const_name(x, owner))
                 finally:
                     self._evaluating.discard(key)
             enums = self.scope.enum_values.get(key)
@@ -598,6 +607,21 @@ def is_direct_address(sym: VarSymbol) -> bool:
     """Whether `sym` is the variable of a direct address used in a statement (declared
     by the indexer, not by the program: no VAR_GLOBAL of the dump, no name to suggest)."""
     return sym.name.startswith("%")
+
+
+def _declared_constant(owner: Optional[PouSymbol], key: str
+                       ) -> Optional[tuple[PouSymbol, str, A.Expr]]:
+    """(the POU, `key`, the initial value) of CONSTANT `key` of POU `owner` or of a POU it
+    belongs to, read from the declarations: a VAR CONSTANT block written after the array
+    bounds that use it is not indexed yet when those are resolved."""
+    while owner is not None:
+        for block in getattr(owner.decl, "var_blocks", ()):
+            if block.constant:
+                for decl in block.decls:
+                    if decl.name.upper() == key and isinstance(decl.init, A.Expr):
+                        return owner, key, decl.init
+        owner = owner.owner
+    return None
 
 
 def _global_blocks(units: list[A.CompilationUnit]
