@@ -1255,6 +1255,16 @@ class Generator:
         """Emit the assignment of `value` to the ST lvalue `target`."""
         target_type = self.program.type_of(target)
         text = self.coerce(value, source_type, target_type)
+        if isinstance(target, A.Index) and \
+                isinstance(string := T.strip(self.program.type_of(target.base)), T.StringType):
+            # `s[i] := code`: the whole string stored anew, through whatever place s is.
+            site = self.site(target.span, f"the string '{self._source_text(target.base)}'")
+            index = self.expr(target.indices[0], scope).text
+            changed = f"rt__string_with_byte({self.expr(target.base, scope).text}, {index}, " \
+                f"{text}, {string.length}, {site})"
+            self._store(target.base, Code(changed), self.program.type_of(target.base), scope,
+                        indent)
+            return
         sym = self.program.symbol_of(target)
         declared = getattr(sym, "type", None)
         if isinstance(declared, T.PointerType) and declared.kind == "REFERENCE" and \
@@ -1973,6 +1983,11 @@ class Generator:
     def _expr_Index(self, e: A.Index, scope: Scope) -> Code:
         base = self.expr(e.base, scope)
         array = T.strip(self.program.type_of(e.base))
+        if isinstance(array, T.StringType):
+            site = self.site(e.span, f"the string '{self._source_text(e.base)}'")
+            index = self.expr(e.indices[0], scope).text
+            return Code(f"rt__string_byte({base.text}, {index}, {array.length}, {site})",
+                        16 if array.wide else 8, nonneg=True)
         text = base.text
         for k, (idx, (lo, hi)) in enumerate(zip(e.indices, array.dims)):
             i = self.expr(idx, scope)

@@ -83,6 +83,32 @@ def rt__index(index: int, low: int, high: int, site: int) -> int:
     raise SiteFault(site, f"array index {index} is out of range for {{what}}")
 
 
+def rt__string_byte(text: str, index: int, length: int, site: int) -> int:
+    """`s[index]` of a STRING(length) or WSTRING(length): the code of the character there,
+    0 at and after its end (the terminator and the unused rest of its buffer)."""
+    if not 0 <= index <= length:
+        raise SiteFault(site, f"index {index} is outside 0..{length} of {{what}}")
+    return ord(text[index]) if index < len(text) else 0
+
+
+def rt__string_with_byte(text: str, index: int, code: int, length: int, site: int) -> str:
+    """The string after `s[index] := code`: the character there replaced, the string ended
+    there by 0, made one longer by a character written at its end. stplc keeps a string's
+    characters, not the bytes of its buffer after the end, so a character written further
+    out is a fault that says so."""
+    if not 0 <= index <= length:
+        raise SiteFault(site, f"index {index} is outside 0..{length} of {{what}}")
+    if index < len(text):
+        return text[:index] if code == 0 else text[:index] + chr(code) + text[index + 1:]
+    if code == 0:
+        return text
+    if index == len(text) and index < length:
+        return text + chr(code)
+    raise SiteFault(site, f"character {code} written at {index}, after the end ({len(text)}) "
+                          "of {what}: stplc keeps no characters beyond a string's end; write "
+                          "the ones before it first")
+
+
 def rt__subrange(value: int, low: int, high: int, site: int) -> int:
     """A value stored into a subrange variable, checked."""
     if low <= value <= high:

@@ -1242,6 +1242,8 @@ class Checker:
         if base is T.ERROR:
             return T.ERROR
         b = _through_reference(T.strip(base))
+        if isinstance(b, T.StringType):
+            return self._string_index(e, b, index_types, ctx)
         if not isinstance(b, T.ArrayType):
             self.err("E029", e.span, f"'{_text(e.base)}' is {_a(base)}, not an array")
             return T.ERROR
@@ -1260,6 +1262,26 @@ class Checker:
                 self.err("E029", idx.span, f"index {value} is outside {lo}..{hi} of "
                          f"'{_text(e.base)}'")
         return b.element
+
+    def _string_index(self, e: A.Index, s: T.StringType, index_types: list[T.Type],
+                      ctx: Context) -> T.Type:
+        """`text[i]`: the character code at position i (0-based) of a STRING, a BYTE (a
+        WORD of a WSTRING), as CODESYS and TwinCAT read and write it; 0..length."""
+        if len(e.indices) != 1:
+            self.err("E029", e.span, f"'{_text(e.base)}' is a string: one index, not "
+                     f"{len(e.indices)}")
+            return T.ERROR
+        (idx,), (t,) = e.indices, index_types
+        ts = T.strip(t)
+        if t is not T.ERROR and not (isinstance(ts, T.IntLiteralType) or (
+                isinstance(ts, T.Elementary) and ts.is_integral)):
+            self.err("E029", idx.span, f"a string index must be an integer, not {t}")
+            return T.ERROR
+        value = const_int(idx, lambda x: self._enum_or_const(x, ctx))
+        if value is not None and not 0 <= value <= s.length:
+            self.err("E029", idx.span, f"index {value} is outside 0..{s.length} of "
+                     f"'{_text(e.base)}'")
+        return T.ELEMENTARY["WORD" if s.wide else "BYTE"]
 
     def _deref(self, e: A.Deref, ctx: Context, expected: Any) -> T.Type:
         base = self.expr(e.base, ctx)
