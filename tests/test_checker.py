@@ -368,3 +368,22 @@ END_FUNCTION_BLOCK
 def test_sizeof_takes_a_type_as_well_as_a_variable():
     assert errors("n : UDINT; e : ST_E;", "n := SIZEOF(ST_E) + SIZEOF(LREAL) + SIZEOF(e);",
                   "TYPE ST_E : STRUCT a : DINT; b : INT; END_STRUCT END_TYPE\n") == []
+
+
+def test_a_global_constant_is_worked_out_among_the_globals_not_the_pous_locals():
+    text = """VAR_GLOBAL CONSTANT
+    G_SIZE : INT := N_ITEMS;
+    N_ITEMS : INT := 4;
+END_VAR
+PROGRAM P
+VAR
+    a : ARRAY[1..G_SIZE] OF INT;
+END_VAR
+VAR CONSTANT
+    N_ITEMS : INT := 9;
+END_VAR
+    a[N_ITEMS - 5] := 1;
+    a[5] := 1;
+END_PROGRAM
+"""
+    assert codes(text, errors_only=True) == ["E029"]     # a is 1..4, not 1..9

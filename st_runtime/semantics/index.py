@@ -438,13 +438,15 @@ class Indexer:
                 sym.used = True        # a constant used only in array bounds is used
                 return self.constant_of(sym)
             declared = _declared_constant(owner, key)
-            if declared is not None:
-                self._used_before_indexed.append(declared[0:2])
-            pending = declared[2] if declared is not None else self._global_constants.get(key)
+            if declared is not None:       # a local one: its value may use the POU's names
+                home, _, pending = declared
+                self._used_before_indexed.append((home, key))
+            else:
+                home, pending = None, self._global_constants.get(key)
             if pending is not None and key not in self._evaluating:
                 self._evaluating.add(key)   # guards against `A := B; B := A`
                 try:
-                    return const_int(pending, lambda x: self._const_name(x, owner))
+                    return const_int(pending, lambda x: self._const_name(x, home))
                 finally:
                     self._evaluating.discard(key)
             enums = self.scope.enum_values.get(key)
