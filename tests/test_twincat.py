@@ -87,6 +87,8 @@ def test_qualified_lists_keep_their_variables_apart_and_open_lists_answer_both_w
     r = stplc("run", str(TWO_LISTS), "--cycles", "2", "--dump-json")
     assert r.returncode == 0, r.stderr
     state = json.loads(r.stdout)
+    timer = state["GLOBALS"].pop("GVL_A.tDelay")        # an FB instance, called as GVL_A.tDelay()
+    assert timer["Q"] is True and timer["ET"] == "T#10ms"
     assert state["GLOBALS"] == {"GVL_A.nCount": 12, "GVL_B.nCount": 24, "nShared": 5}
     assert state["MAIN"]["nSum"] == 12 + 24 + 5
 

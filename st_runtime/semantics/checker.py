@@ -869,7 +869,7 @@ class Checker:
 
     def target(self, e: A.Expr, ctx: Context) -> T.Type:
         """Type an assignment target and check that it may be written."""
-        if isinstance(e, A.Name) and self._lookup_var(e.name, ctx) is None and \
+        if type(e) is A.Name and self._lookup_var(e.name, ctx) is None and \
                 e.name.upper() != ctx.result_name:
             pou = self.scope.pous.get(e.name.upper())
             enums = self.scope.enum_values.get(e.name.upper())
@@ -1401,7 +1401,7 @@ class Checker:
     def call(self, c: A.Call, ctx: Context, statement: bool) -> T.Type:
         """Check a call; its result type (VOID for FB, program and action calls)."""
         callee = c.callee
-        if isinstance(callee, A.Name):
+        if type(callee) is A.Name:       # (`GVL.fb(...)` is an instance's call, below)
             key = callee.name.upper()
             var = self._lookup_var(key, ctx)
             if var is None and key in ctx.pou.actions:
