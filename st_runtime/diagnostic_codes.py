@@ -398,6 +398,28 @@ _DOCS: tuple[CodeDoc, ...] = (
         END_METHOD
         END_FUNCTION_BLOCK
         """),
+    _doc("E017", "the code asks for an error ({error} pragma)", """
+        The source holds an {error 'text'} message pragma in code that is compiled, and
+        CODESYS and TwinCAT stop the build there with that text; stplc does the same. Such
+        a pragma usually sits in a conditional-compilation branch that must not be taken
+        ({IF defined(...)}): define or undefine the name (--define, [project] defines), or
+        remove the pragma.
+        """, """
+        PROGRAM Main
+        VAR
+            cycles : UDINT;
+        END_VAR
+            {error 'Main is not finished'}
+            cycles := cycles + 1;
+        END_PROGRAM
+        """, """
+        PROGRAM Main
+        VAR
+            cycles : UDINT;
+        END_VAR
+            cycles := cycles + 1;
+        END_PROGRAM
+        """),
     _doc("E020", "type mismatch in assignment", """
         The value on the right of ':=' (or an initial value) has a type that cannot be
         stored in the variable on the left. IEC 61131-3 only converts implicitly where no
@@ -980,6 +1002,28 @@ _DOCS: tuple[CodeDoc, ...] = (
                 runCycles := runCycles + 1;
             END_IF
         END_FUNCTION_BLOCK
+        """),
+    _doc("W007", "a warning the code asks for ({warning} pragma)", """
+        The source holds a {warning 'text'} message pragma in code that is compiled: CODESYS
+        and TwinCAT print its text as a compiler warning (C0373), and so does stplc. It is
+        how a programmer marks code that still needs attention. {info 'text'} and
+        {text 'text'} pragmas are accepted and not reported.
+        """, """
+        PROGRAM Main
+        VAR
+            cycles : UDINT;
+        END_VAR
+            {warning 'count the cycles in the task instead'}
+            cycles := cycles + 1;
+        END_PROGRAM
+        """, """
+        PROGRAM Main
+        VAR
+            cycles : UDINT;
+        END_VAR
+            {info 'count the cycles in the task instead'}
+            cycles := cycles + 1;
+        END_PROGRAM
         """),
     _doc("W003", "implicit conversion not allowed by IEC", """
         The assignment converts between an integer and a bit string (WORD to INT, DINT to

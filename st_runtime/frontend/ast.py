@@ -626,6 +626,15 @@ Declaration = Union[PouDecl, InterfaceDecl, TypeDecl, GlobalVarDecl, ConfigDecl]
 
 
 @dataclass(frozen=True, slots=True)
+class MessagePragma(Node):
+    """`{warning 'text'}`, `{error 'text'}`, `{info 'text'}` or `{text 'text'}` anywhere in
+    the code: a message CODESYS and TwinCAT print when they compile it (`kind` lower-case)."""
+
+    kind: str
+    text: str
+
+
+@dataclass(frozen=True, slots=True)
 class CompilationUnit(Node):
     """The declarations of one source file, in order."""
 
@@ -634,3 +643,5 @@ class CompilationUnit(Node):
     # Every distinct direct address the file's statements use (`DirectAddress`), for the
     # indexer, which declares each as a located global.
     direct_addresses: tuple[Location, ...] = ()
+    # The message pragmas of the active code (the printer does not keep them)
+    messages: tuple[MessagePragma, ...] = field(default=(), compare=False)

@@ -1013,9 +1013,28 @@ def parse_text(text: str, path: str = "<string>", defines: conditional.Defines |
                                 "the file holds no declarations (no PROGRAM, FUNCTION, "
                                 "FUNCTION_BLOCK, TYPE, VAR_GLOBAL or CONFIGURATION)")]
         return A.CompilationUnit(path, tuple(items), tuple(collector.direct_addresses.values()),
+                                 _message_pragmas(collector.pragmas),
                                  span=Span(path, 1, 1, 1, 1)), []
     finally:
         _current.pop()
+
+
+_MESSAGE = re.compile(r"\{\s*(warning|error|info|text)\s+(?:[0-9]+\s+)?'(.*)'\s*\}\Z",
+                      re.IGNORECASE | re.DOTALL)
+
+
+def _message_pragmas(pragmas: list[Token]) -> tuple[A.MessagePragma, ...]:
+    """The message pragmas among the pragma tokens of a parse."""
+    found = []
+    for tok in pragmas:
+        m = _MESSAGE.match(tok.value)
+        if m is not None:
+            # (an ignored token carries no end position: the pragma's own first line)
+            first = tok.value.split("\n", 1)[0]
+            span = Span(_current[-1].path, tok.line, tok.column, tok.line,
+                        tok.column + len(first))
+            found.append(A.MessagePragma(m.group(1).lower(), m.group(2), span=span))
+    return tuple(found)
 
 
 def _lexical_diagnostics(collector: _Collector, path: str) -> list[Diagnostic]:

@@ -176,7 +176,14 @@ class Checker:
     # ---------------------------------------------------------------- declarations
 
     def check_unit(self, unit: A.CompilationUnit) -> None:
-        """Check every declaration of one file."""
+        """Check every declaration of one file, and report its message pragmas."""
+        for message in unit.messages:
+            # {warning} and {error} as CODESYS reports them (C0373); {info} and {text}
+            # only inform, which a diagnostic here does not do.
+            if message.kind == "warning":
+                self.diags.append(warning("W007", message.span, message.text))
+            elif message.kind == "error":
+                self.err("E017", message.span, message.text)
         for item in unit.items:
             if isinstance(item, A.PouDecl):
                 pou = self.scope.pous.get(item.name.upper())
