@@ -405,19 +405,21 @@ _DOCS: tuple[CodeDoc, ...] = (
         ({IF defined(...)}): define or undefine the name (--define, [project] defines), or
         remove the pragma.
         """, """
-        PROGRAM Main
+        PROGRAM PRG_Machine
         VAR
-            cycles : UDINT;
+            running : BOOL;
         END_VAR
-            {error 'Main is not finished'}
-            cycles := cycles + 1;
+        {IF NOT defined(SIMULATION)}
+            {error 'build with --define SIMULATION'}
+        {END_IF}
+            running := TRUE;
         END_PROGRAM
         """, """
-        PROGRAM Main
+        PROGRAM PRG_Machine
         VAR
-            cycles : UDINT;
+            running : BOOL;
         END_VAR
-            cycles := cycles + 1;
+            running := TRUE;
         END_PROGRAM
         """),
     _doc("E020", "type mismatch in assignment", """
@@ -1009,21 +1011,21 @@ _DOCS: tuple[CodeDoc, ...] = (
         how a programmer marks code that still needs attention. {info 'text'} and
         {text 'text'} pragmas are accepted and not reported.
         """, """
-        PROGRAM Main
-        VAR
-            cycles : UDINT;
+        FUNCTION_BLOCK FB_Ramp
+        VAR_OUTPUT
+            out : REAL;
         END_VAR
-            {warning 'count the cycles in the task instead'}
-            cycles := cycles + 1;
-        END_PROGRAM
+            {warning 'W02: the ramp rate is still fixed'}
+            out := out + 0.1;
+        END_FUNCTION_BLOCK
         """, """
-        PROGRAM Main
-        VAR
-            cycles : UDINT;
+        FUNCTION_BLOCK FB_Ramp
+        VAR_OUTPUT
+            out : REAL;
         END_VAR
-            {info 'count the cycles in the task instead'}
-            cycles := cycles + 1;
-        END_PROGRAM
+            {info 'I02: the ramp rate is still fixed'}
+            out := out + 0.1;
+        END_FUNCTION_BLOCK
         """),
     _doc("W003", "implicit conversion not allowed by IEC", """
         The assignment converts between an integer and a bit string (WORD to INT, DINT to
