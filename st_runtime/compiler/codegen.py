@@ -404,7 +404,7 @@ class Generator:
             return self.struct_classes[id(t)]
         name = f"S_{t.name}" if t.name.isidentifier() else f"S__anon{len(self.struct_classes)}"
         self.struct_classes[id(t)] = name
-        if t.base is not None and any(s.union != t.union for s in _struct_chain(t)):
+        if t.base is not None and any(s.union != t.union for s in T.struct_chain(t)):
             raise CompileError(self._type_span(t), f"{t.name}: a STRUCT and a UNION extending "
                                "one another are not supported by the execution engine")
         # A UNION extending a UNION has no base class: all the members share its bytes.
@@ -439,7 +439,7 @@ class Generator:
             self.emit(1, f"{py_name(m.name)} = {self._union_member(t, m)}", m.span)
         self.emit(0, "")
         self.emit(1, "def __init__(self):")
-        self.emit(2, f"self.mem__ = bytearray({_size_of(t)})")
+        self.emit(2, f"self.mem__ = bytearray({T.size_of(t)})")
         first = next((m for m in members if m.init is not None), members[0] if members else None)
         if first is not None:
             value = self.init_value(first.type, first.init) if first.init is not None \
@@ -480,7 +480,7 @@ class Generator:
         if not isinstance(s, T.StructType) or id(s) in seen:
             return False
         seen.add(id(s))
-        if any(c.union != s.union for c in _struct_chain(s)):
+        if any(c.union != s.union for c in T.struct_chain(s)):
             return True
         if s.union:
             return any(self._union_accessor(m.type) is None for m in self._struct_members(s))
@@ -535,7 +535,7 @@ class Generator:
         self.emit(0, "")
 
     def _struct_members(self, t: T.StructType) -> list[T.Member]:
-        return [m for s in reversed(_struct_chain(t)) for m in s.members.values()]
+        return [m for s in reversed(T.struct_chain(t)) for m in s.members.values()]
 
     def _type_span(self, t: T.Type) -> Span:
         """Where the named type `t` is declared."""
@@ -2547,8 +2547,8 @@ class Generator:
         if _variable_dims(t):
             counts = [f"({hi} - {lo} + 1)" for lo, hi in
                       (self._dim_bounds(value, k, scope) for k in range(len(t.dims)))]
-            return Code(f"{' * '.join(counts)} * {_size_of(t.element)}", 32, nonneg=True)
-        return Code(repr(_size_of(t)), 16, True)
+            return Code(f"{' * '.join(counts)} * {T.size_of(t.element)}", 32, nonneg=True)
+        return Code(repr(T.size_of(t)), 16, True)
 
     def _std_call(self, f: SL.StdFunction, c: A.Call, scope: Scope) -> Code:
         if f.name == "SIZEOF":     # nothing to evaluate: SIZEOF(ST_Event) names a type
@@ -3016,36 +3016,6 @@ def _type_name(t: T.Type) -> str:
     if isinstance(t, T.RealLiteralType):
         return "REAL"
     return t.name
-
-
-def _size_of(t: T.Type) -> int:
-    """Bytes a value of type `t` occupies on a PLC (for SIZEOF)."""
-    s = T.strip(t)
-    if isinstance(s, T.Elementary):
-        return max(1, s.bits // 8)
-    if isinstance(s, T.StringType):
-        return (s.length + 1) * (2 if s.wide else 1)
-    if isinstance(s, T.ArrayType):
-        count = 1
-        for lo, hi in s.dims:
-            count *= (hi - lo + 1) if lo is not None else 0
-        return count * _size_of(s.element)
-    if isinstance(s, T.StructType):
-        sizes = [_size_of(m.type) for c in _struct_chain(s) for m in c.members.values()]
-        return max(sizes, default=0) if s.union else sum(sizes)
-    if isinstance(s, T.EnumType):
-        return _size_of(s.base)
-    return 8
-
-
-def _struct_chain(t: T.StructType) -> list[T.StructType]:
-    """`t` and the structs it extends, `t` first."""
-    chain = []
-    s: Optional[T.StructType] = t
-    while s is not None:
-        chain.append(s)
-        s = s.base
-    return chain
 
 
 def _split_last_subscript(text: str) -> tuple[str, str]:

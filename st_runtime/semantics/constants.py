@@ -21,7 +21,8 @@ class NotConstant(Exception):
 
 def const_int(expr: A.Expr, lookup: Lookup) -> Optional[int]:
     """The integer value of `expr`, or None if it is not an integer constant.
-    `lookup` gives the value of a name, an `Enum.Value` member or an enum literal."""
+    `lookup` gives the value of a name, an `Enum.Value` member, an enum literal or a call
+    that has one (SIZEOF), None for anything else."""
     try:
         return _eval(expr, lookup)
     except (NotConstant, ZeroDivisionError, L.LiteralError, OverflowError):
@@ -58,7 +59,7 @@ def _eval(e: A.Expr, lookup: Lookup) -> int:
         if op == "**" and b >= 0:
             return a ** b
         raise NotConstant
-    if isinstance(e, (A.Name, A.Member, A.EnumLiteral)):
+    if isinstance(e, (A.Name, A.Member, A.EnumLiteral, A.Call)):    # a Call: SIZEOF(...)
         v = lookup(e)
         if v is None:
             raise NotConstant

@@ -453,6 +453,8 @@ class Indexer:
             if enums and len(enums) == 1:
                 return enums[0].values[key][1]
             return None
+        if isinstance(e, A.Call):
+            return self._constant_sizeof(e, owner)
         if isinstance(e, (A.Member, A.EnumLiteral)):
             type_name, member = (e.base.name, e.name) if isinstance(e, A.Member) and \
                 isinstance(e.base, A.Name) else ((e.type_name, e.member)
@@ -465,6 +467,26 @@ class Indexer:
             if isinstance(t, T.EnumType) and member.upper() in t.values:
                 return t.values[member.upper()][1]
         return None
+
+    def _constant_sizeof(self, call: A.Call, owner: Optional[PouSymbol]) -> Optional[int]:
+        """SIZEOF(x) in a constant expression (`ARRAY[0..SIZEOF(ST_Event) * 8]`): the size
+        of a type named, or of a variable already declared; None for anything else."""
+        if not (type(call.callee) is A.Name and call.callee.name.upper() == "SIZEOF"
+                and len(call.args) == 1 and call.args[0].name is None
+                and type(call.args[0].value) is A.Name):
+            return None
+        key = call.args[0].value.name.upper()
+        sym = (owner.var(key) if owner is not None else None) or self.scope.globals.get(key)
+        if sym is not None:
+            t = sym.type
+        elif key in self._type_decls or key in self.scope.types or key in T.ELEMENTARY:
+            t = self.named_type(key, call.span)
+        else:
+            return None
+        s = T.strip(t)
+        if t is T.ERROR or isinstance(s, T.ArrayType) and any(lo is None for lo, _ in s.dims):
+            return None
+        return T.size_of(t)
 
     def constant_of(self, sym: VarSymbol) -> Optional[int]:
         """The integer value of a CONSTANT variable, if its initial value is constant."""
