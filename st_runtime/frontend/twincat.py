@@ -66,6 +66,8 @@ class Rendered:
 
 @dataclass
 class _Element:
+    """An element open while the file is read: its tag, Name and where it starts."""
+
     tag: str
     name: Optional[str]
     start: int
@@ -80,13 +82,8 @@ def render(text: str, path: str) -> Rendered:
     objects = 0
     position = 0
 
-    def where(offset: int) -> Span:
-        line = text.count("\n", 0, offset) + 1
-        column = offset - (text.rfind("\n", 0, offset) + 1) + 1
-        return Span(path, line, column, line, column + 1)
-
     def fail(offset: int, message: str) -> Rendered:
-        rendered.diagnostics.append(error("E009", where(offset), message))
+        rendered.diagnostics.append(error("E009", _span_at(text, path, offset), message))
         return rendered
 
     for m in _MARKUP.finditer(text):
@@ -154,6 +151,13 @@ def render(text: str, path: str) -> Rendered:
         return fail(max(root, 0), "this TwinCAT file holds no POU, DUT, GVL or interface (Itf)")
     rendered.text = "".join(out)
     return rendered
+
+
+def _span_at(text: str, path: str, offset: int, length: int = 1) -> Span:
+    """The span of `length` characters at `offset` of the file's text."""
+    line = text.count("\n", 0, offset) + 1
+    column = offset - (text.rfind("\n", 0, offset) + 1) + 1
+    return Span(path, line, column, line, column + length)
 
 
 def _owner(stack: list[_Element]) -> Optional[_Element]:
@@ -231,9 +235,7 @@ def task_configuration(sources: list[SourceFile]) -> tuple[Optional[A.Compilatio
         text, path = source.text, source.path
 
         def span(offset: int, length: int) -> Span:
-            line = text.count("\n", 0, offset) + 1
-            column = offset - (text.rfind("\n", 0, offset) + 1) + 1
-            return Span(path, line, column, line, column + length)
+            return _span_at(text, path, offset, length)
 
         found = list(_TASK.finditer(text))
         if not found:
