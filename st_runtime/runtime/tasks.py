@@ -106,11 +106,11 @@ def _reachable(scope: Any, name: str) -> set[str]:
             for t in _types_inside(v.type):
                 if isinstance(t, T.PouInstanceType):
                     todo.append(t.pou.name.upper())
-        from ..compiler.codegen import _walk
+        from ..compiler.facts import walk
         decl = pou.decl
         bodies = (decl.body, tuple(m.body for m in decl.methods), tuple(a.body for a in decl.actions)) \
             if isinstance(decl, A.PouDecl) else ()
-        for node in _walk(bodies):
+        for node in walk(bodies):
             if isinstance(node, A.Call) and isinstance(node.callee, A.Name):
                 todo.append(node.callee.name.upper())
     return seen
