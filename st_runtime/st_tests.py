@@ -23,7 +23,7 @@ from typing import Iterable, Optional
 
 from .runtime.faults import PlcFault
 from .runtime.program import Program, load
-from .runtime.test_log import AssertionFailure
+from .runtime.assertion_log import AssertionFailure
 from .semantics.index import PouSymbol
 
 DEFAULT_INTERVAL_NS = 10_000_000

@@ -87,14 +87,14 @@ limit = "T#1ms"
 
 
 def _checked(samples: list[float], **expectation):
-    """The failure `_check` gives for samples at 0, 10, 20 ... ms (None: it holds)."""
+    """The failure `check_expectation` gives for samples at 0, 10, 20 ... ms (None: it holds)."""
     import numpy as np
 
-    from st_runtime.scenario import Expectation, _check
+    from st_runtime.scenario import Expectation, check_expectation
 
     e = Expectation(index=1, signal="s", **expectation)
     times = np.array([i / 100 for i in range(len(samples))])
-    return _check(e, times, np.array(samples, dtype=float))
+    return check_expectation(e, times, np.array(samples, dtype=float))
 
 
 NAN = float("nan")
@@ -166,7 +166,7 @@ def test_columns_of_one_instance_read_together_give_what_each_read_alone_gives(
         tmp_path, monkeypatch):
     """The variables of one instance are sampled by one call; the samples, their order
     and the columns' order are those of reading each column by itself."""
-    import st_runtime.scenario as scenario
+    import st_runtime.scenario.run as scenario
 
     path = write(tmp_path, """
 [scenario]

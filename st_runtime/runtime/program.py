@@ -37,7 +37,7 @@ from .values import to_real
 from .faults import PlcFault, WatchdogFault
 from .image import Binding, ProcessImage, shared_across
 from .scheduler import Scheduler
-from .test_log import TestLog
+from .assertion_log import AssertionLog
 from .tasks import TaskError, apply_var_config, build_tasks, unpreemptible_pous
 
 GENERATED_FILE = "<stplc generated>"
@@ -180,7 +180,7 @@ class Program:
         self.namespace: dict[str, Any] = {"__name__": "stplc_program"}
         self.programs: dict[str, Any] = {}
         self.namespace["PROGRAMS__"] = self.programs
-        self.test_log = TestLog(module.sites)
+        self.test_log = AssertionLog(module.sites)
         self.namespace["TESTS__"] = self.test_log
         exec(self.code, self.namespace)
         self.globals_obj = self.namespace["G"]

@@ -11,7 +11,7 @@ the outputs.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Callable, Optional
+from typing import Any, Callable, Optional, Protocol
 
 from ..compiler.codegen import Generator, Scope, py_name
 from ..frontend import ast as A
@@ -20,10 +20,24 @@ from ..semantics import types as T
 from ..semantics.constants import const_int
 from .scheduler import Task
 
-if TYPE_CHECKING:
-    from .program import Program
-
 MAIN_TASK = "MAIN"
+
+
+class TaskHost(Protocol):
+    """What building the tasks needs of the program they run (`program.Program`, which
+    imports this module, so this one must not import it): the checked program, the
+    instances, the generated module's namespace, an instance's located variables and
+    the I/O scan around a task's programs."""
+
+    checked: Any
+    instances: dict[str, tuple[Any, Any]]     # name → (PROGRAM symbol, object)
+    namespace: dict[str, Any]
+
+    def bindings_of(self, instance: str) -> list[Any]:
+        """The located variables of a program instance, bound to the I/O image."""
+
+    def io_scan(self, programs: list[tuple[Callable[[], None], list[Any]]]) -> Any:
+        """A task's scan of its programs, each a (step, bindings) pair."""
 
 
 class TaskError(Exception):
@@ -35,7 +49,7 @@ class TaskError(Exception):
         self.message = message
 
 
-def build_tasks(program: "Program") -> list[Task]:
+def build_tasks(program: "TaskHost") -> list[Task]:
     """The tasks of the program's configuration(s), each with its scan function."""
     scope = program.checked.scope
     generator = Generator(program.checked)
@@ -125,7 +139,7 @@ def _types_inside(t: T.Type) -> list[T.Type]:
     return [s]
 
 
-def apply_var_config(program: "Program") -> dict[str, list[Any]]:
+def apply_var_config(program: "TaskHost") -> dict[str, list[Any]]:
     """Carry out the VAR_CONFIG entries: `Res.Inst.var AT %QX0.1 : BOOL := TRUE;` gives
     the variable `var` of program instance `Inst` (resource prefix optional, FB members
     reachable with more dots) its address and/or initial value. Returns the bindings by
@@ -200,20 +214,20 @@ def _interval(decl: A.TaskDecl, generator: Generator) -> Optional[int]:
     return value
 
 
-def _trigger(decl: A.TaskDecl, program: "Program", generator: Generator) -> Optional[Callable[[], bool]]:
+def _trigger(decl: A.TaskDecl, program: "TaskHost", generator: Generator) -> Optional[Callable[[], bool]]:
     expr = decl.setting("SINGLE")
     if expr is None:
         return None
     return _compile_expression(expr, program, generator)
 
 
-def _compile_expression(expr: A.Expr, program: "Program", generator: Generator) -> Callable[[], Any]:
+def _compile_expression(expr: A.Expr, program: "TaskHost", generator: Generator) -> Callable[[], Any]:
     """A Python function computing an ST expression over globals and constants."""
     text = generator.expr(expr, Scope(None)).text
     return eval(f"lambda: {text}", program.namespace)   # noqa: S307 (our own generated code)
 
 
-def _compile_store(target: A.Expr, program: "Program", generator: Generator,
+def _compile_store(target: A.Expr, program: "TaskHost", generator: Generator,
                    source_type: T.Type) -> Callable[[Any], None]:
     """A Python function storing a value into an ST variable (a program output connection)."""
     from ..compiler.codegen import Code
@@ -224,7 +238,7 @@ def _compile_store(target: A.Expr, program: "Program", generator: Generator,
     return namespace.pop("store__")
 
 
-def _scan(program: "Program", members: list[A.ProgramConfig], generator: Generator) -> Callable[[], None]:
+def _scan(program: "TaskHost", members: list[A.ProgramConfig], generator: Generator) -> Callable[[], None]:
     """The scan of one task: I/O in, each program with its connections, I/O out."""
     programs: list[tuple[Callable[[], None], list[Any]]] = []
     for prog in members:
@@ -246,7 +260,7 @@ def _scan(program: "Program", members: list[A.ProgramConfig], generator: Generat
     return program.io_scan(programs)
 
 
-def _program_step(program: "Program", obj: Any, inputs: list, outputs: list) -> Callable[[], None]:
+def _program_step(program: "TaskHost", obj: Any, inputs: list, outputs: list) -> Callable[[], None]:
     body = obj.body__
     if not inputs and not outputs:
         return body

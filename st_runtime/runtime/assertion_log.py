@@ -1,6 +1,7 @@
-"""Where the assertions of ST unit tests (ASSERT_TRUE, ASSERT_EQUAL, ...) report.
+"""The assertion log of ST unit tests: where their assertions (ASSERT_TRUE, ASSERT_EQUAL,
+...) report.
 
-Every loaded program has one `TestLog` in its generated module's namespace (`TESTS__`).
+Every loaded program has one `AssertionLog` in its generated module's namespace (`TESTS__`).
 A failed assertion records its site (the call's ST location), the expected and actual
 values as ST text and the message; the test goes on. `TEST_FINISHED()` sets `finished`.
 Outside a test run the assertions still record, but only the first `LIMIT` failures are
@@ -33,7 +34,7 @@ class AssertionFailure:
         return f"{text} ({self.message})" if self.message else text
 
 
-class TestLog:
+class AssertionLog:
     """The assertion calls of generated code; `sites` resolves their site numbers."""
 
     LIMIT = 100
