@@ -38,7 +38,8 @@ from .faults import PlcFault, WatchdogFault
 from .image import Binding, ProcessImage, shared_across
 from .scheduler import Scheduler
 from .assertion_log import AssertionLog
-from .tasks import TaskError, apply_var_config, build_tasks, unpreemptible_pous
+from .tasks import (TaskError, apply_var_config, build_tasks, located_type_name,
+                    unpreemptible_pous)
 
 GENERATED_FILE = "<stplc generated>"
 DEFAULT_WATCHDOG_S = 1.0
@@ -307,14 +308,15 @@ class Program:
         pou, obj = self.instances[instance]
         if self._var_config is None:
             self._var_config = apply_var_config(self)
-        own = [Binding(obj, py_name(v.name), v.decl.location, _type_name(v.type))
+        own = [Binding(obj, py_name(v.name), v.decl.location, located_type_name(v.type))
                for v in pou.vars.values()
                if v.decl is not None and v.decl.location is not None and not v.decl.location.wildcard]
         return own + self._var_config.get(instance.upper(), [])
 
     def global_bindings(self) -> list[Binding]:
         """The located VAR_GLOBALs, bound to the I/O image."""
-        return [Binding(self.globals_obj, py_name(v.name), v.decl.location, _type_name(v.type))
+        return [Binding(self.globals_obj, py_name(v.name), v.decl.location,
+                        located_type_name(v.type))
                 for v in self.checked.scope.globals.values()
                 if v.decl is not None and v.decl.location is not None and not v.decl.location.wildcard]
 
@@ -517,12 +519,3 @@ def load(targets: Iterable[str], watchdog_s: Optional[float] = DEFAULT_WATCHDOG_
         result.diagnostics.append(error("E090", exc.span, exc.message))
         raise LoadError(result) from None
     return Program(result.program, module, result.sources, watchdog_s, profile, timing)
-
-
-def _type_name(t: Any) -> str:
-    from ..semantics import types as T
-
-    s = T.strip(t)
-    if isinstance(s, T.EnumType):
-        return s.base.name
-    return s.name

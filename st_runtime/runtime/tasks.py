@@ -172,14 +172,17 @@ def apply_var_config(program: "TaskHost") -> dict[str, list[Any]]:
                     setattr(owner, py_name(sym.name), eval(value, program.namespace))  # noqa: S307
                 if decl.location is not None:
                     try:
-                        binding = Binding(owner, py_name(sym.name), decl.location, _type_name(sym.type))
+                        binding = Binding(owner, py_name(sym.name), decl.location,
+                                          located_type_name(sym.type))
                     except ValueError as exc:
                         raise TaskError(decl, f"VAR_CONFIG: {exc}") from None
                     by_instance.setdefault(instance.upper(), []).append(binding)
     return by_instance
 
 
-def _type_name(t: T.Type) -> str:
+def located_type_name(t: T.Type) -> str:
+    """The elementary type a located variable of type `t` has in the I/O image (an
+    enumeration's base type)."""
     s = T.strip(t)
     return s.base.name if isinstance(s, T.EnumType) else s.name
 
