@@ -8,10 +8,7 @@ types, as in IEC. Elementary types are singletons looked up by name.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Optional
-
-if TYPE_CHECKING:
-    from .index import PouSymbol
+from typing import Optional, Protocol
 
 
 class Type:
@@ -204,11 +201,22 @@ class PointerType(Type):
         return hash((self.kind, self.target))
 
 
+class Pou(Protocol):
+    """What a type needs of the POU it is an instance of (`index.PouSymbol` is one): types
+    do not depend on the symbol table, the symbol table depends on them."""
+
+    name: str
+    kind: str
+
+    def derives_from(self, other: "Pou") -> bool:
+        """True when an instance of this POU may stand where `other` is expected."""
+
+
 @dataclass(frozen=True, eq=False, slots=True)
 class PouInstanceType(Type):
     """The type of an FB instance (or of a PROGRAM, or an INTERFACE reference)."""
 
-    pou: "PouSymbol"
+    pou: Pou
 
     @property
     def name(self) -> str:  # type: ignore[override]

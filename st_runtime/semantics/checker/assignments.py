@@ -1,0 +1,155 @@
+"""Assignment rules: whether a value of one type may be stored in another (IEC, and the
+conversions CODESYS accepts with W003), and whether a target may be written at all
+(constants, inputs, outputs of an FB, properties without SET).
+
+Owns `AssignmentRules`; it must not type expressions beyond asking `expr`.
+"""
+
+from __future__ import annotations
+
+from ...diagnostics import warning
+from ...frontend import ast as A
+from .. import types as T
+from ..index import PropertySymbol, VarSymbol
+from .context import Context
+from .results import ResultValue
+from .type_rules import is_reference_variable, refers_as, same_type, variable_length
+from .wording import an, conversion_name, describe_symbol, range_text
+
+
+class AssignmentRules:
+    """Checks stores: types and writability."""
+
+    def assignable(self, target: T.Type, source: T.Type, expr: A.Node) -> bool:
+        """Check that a value of type `source` may be stored in `target`; report if not."""
+        if target is T.ERROR or source is T.ERROR:
+            return True
+        t, s = T.strip(target), T.strip(source)
+        if variable_length(t) or variable_length(s):
+            self.err("E020", expr.span, f"type mismatch: {an(t if variable_length(t) else s)} "
+                     "is not assigned as a whole (its size is the caller's array's)",
+                     "copy the elements in a FOR loop from LOWER_BOUND to UPPER_BOUND")
+            return False
+        if isinstance(s, T.IntLiteralType) and T.is_nullable(t):
+            if s.value == 0:
+                return True          # the null pointer or interface
+            self.err("E020", expr.span, f"type mismatch: only 0, the null reference, can "
+                     f"be assigned to {an(target)} as a number")
+            return False
+        if isinstance(s, T.IntLiteralType):
+            if isinstance(t, T.Elementary) and t.category == "real":
+                return True
+            if isinstance(t, T.Elementary) and t.is_integral or isinstance(target, T.SubrangeType):
+                if s.value is not None and not T.fits(s.value, target):
+                    self.err("E027", expr.span, f"the constant {s.value} does not fit in {target}",
+                             f"{target} holds {range_text(target)}")
+                    return False
+                return True
+        elif isinstance(s, T.RealLiteralType):
+            if isinstance(t, T.Elementary) and t.category == "real":
+                return True
+        elif T.widens(source, target):
+            return True
+        elif T.codesys_accepts(source, target):
+            self.diags.append(warning("W003", expr.span,
+                                      f"implicit conversion from {source} to {target}",
+                                      "CODESYS and TwinCAT accept it, IEC 61131-3 needs "
+                                      f"{conversion_name(source, target)}"))
+            return True
+        elif same_type(source, target):
+            return True
+        elif isinstance(t, T.EnumType) and not t.strict and (
+                isinstance(s, T.Elementary) and s.is_integral and
+                (s is t.base or T.widens(source, t.base))
+                or isinstance(s, T.IntLiteralType) and s.value is not None and
+                T.fits(s.value, t.base)):
+            self.diags.append(warning("W003", expr.span,
+                                      f"implicit conversion from {source} to the enumeration "
+                                      f"{t.name}", "CODESYS and TwinCAT accept it unless the "
+                                      "type has {attribute 'strict'}; IEC 61131-3 allows "
+                                      "only the enumeration's own values here"))
+            return True
+        elif isinstance(s, T.EnumType) and not s.strict and isinstance(t, T.Elementary) and \
+                t.is_integral and (t is s.base or T.widens(s.base, target)):
+            self.diags.append(warning("W003", expr.span,
+                                      f"implicit conversion from the enumeration {s.name} to "
+                                      f"{target}", "CODESYS and TwinCAT accept it unless the "
+                                      "type has {attribute 'strict'}; IEC 61131-3 needs "
+                                      f"TO_{T.strip(target).name}"))
+            return True
+        elif isinstance(t, T.PointerType) and isinstance(s, T.PointerType) and (
+                refers_as(s.target, t.target) or isinstance(t.target, T.ErrorType)):
+            return True
+        note = ()
+        if isinstance(t, T.Elementary) and isinstance(s, T.Elementary) and s.is_numeric and t.is_numeric:
+            note = (f"convert explicitly with {conversion_name(source, target)}",)
+        elif isinstance(s, T.EnumType) and isinstance(t, T.Elementary) and t.is_integral:
+            why = "it has {attribute 'strict'}" if s.strict else f"its base type is {s.base}"
+            note = (f"{s.name} converts to {target} only explicitly ({why}): "
+                    f"TO_{t.name}(...)",)
+        self.err("E020", expr.span, f"type mismatch: cannot assign {an(source)} to {an(target)}", *note)
+        return False
+
+    def target(self, e: A.Expr, ctx: Context) -> T.Type:
+        """Type an assignment target and check that it may be written."""
+        if type(e) is A.Name and self._lookup_var(e.name, ctx) is None and \
+                e.name.upper() != ctx.result_name:
+            pou = self.scope.pous.get(e.name.upper())
+            enums = self.scope.enum_values.get(e.name.upper())
+            if pou is not None or enums:
+                what = describe_symbol(pou) if pou is not None else \
+                    f"a value of the enumeration {enums[0].name}"
+                self.err("E028", e.span, f"'{e.name}' is {what}, not a variable; it cannot "
+                         "be assigned")
+                return T.ERROR
+        t = self.expr(e, ctx)
+        if t is T.ERROR:
+            return t
+        self._check_writable(e, ctx)
+        return t
+
+    def _check_writable(self, e: A.Expr, ctx: Context) -> None:
+        sym = self.symbols.get(id(e))
+        if isinstance(e, A.Name):
+            if isinstance(sym, VarSymbol):
+                if sym.constant:
+                    self.err("E022", e.span, f"'{e.name}' is a CONSTANT")
+                elif sym.section == "VAR_INPUT" and ctx.in_function and sym.owner is ctx.pou \
+                        and not is_reference_variable(sym):      # `r := v` writes the referent
+                    self.err("E023", e.span, f"'{e.name}' is a VAR_INPUT of function "
+                             f"{ctx.pou.name} and cannot be assigned")
+            elif isinstance(sym, PropertySymbol):
+                if not sym.writable:
+                    self.err("E023", e.span, f"property '{sym.name}' has no SET")
+            elif not isinstance(sym, ResultValue):
+                self.err("E028", e.span, f"'{e.name}' is not a variable and cannot be assigned",
+                         *( (f"it is {describe_symbol(sym)}",) if sym is not None else ()))
+        elif isinstance(e, A.Member):
+            if isinstance(sym, VarSymbol):
+                inside = self._inside(e.base, ctx)
+                if sym.section == "VAR_OUTPUT" and not inside and sym.owner is not None \
+                        and sym.owner.kind == "FUNCTION_BLOCK":
+                    self.err("E023", e.span, f"'{sym.name}' is an output of {sym.owner.name}; "
+                             "only the block itself writes it")
+                elif sym.constant:
+                    self.err("E022", e.span, f"'{sym.name}' is a CONSTANT")
+                else:
+                    self._check_base_writable(e.base, ctx)
+            elif isinstance(sym, PropertySymbol):
+                if not sym.writable:
+                    self.err("E023", e.span, f"property '{sym.name}' has no SET")
+            elif sym is not None and not isinstance(sym, T.Member):
+                self.err("E028", e.span, f"'{e.name}' cannot be assigned")
+            else:
+                self._check_base_writable(e.base, ctx)
+        elif isinstance(e, (A.Index, A.BitAccess)):
+            self._check_base_writable(e.base, ctx)
+        elif not isinstance(e, A.Deref):   # writing through a pointer is always allowed
+            self.err("E028", e.span, "this expression cannot be assigned")
+
+    def _check_base_writable(self, base: A.Expr, ctx: Context) -> None:
+        t = self.types.get(id(base))
+        if isinstance(t, T.PointerType) or isinstance(base, A.Deref) or \
+                is_reference_variable(self.symbols.get(id(base))):
+            return      # what a pointer or a REFERENCE TO input reaches is not the input
+        self._check_writable(base, ctx)

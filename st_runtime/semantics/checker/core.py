@@ -1,0 +1,63 @@
+"""The entry point `check` and the `Checker` that joins the rule sets, one mixin per
+concern, with the tables that dispatch each expression and statement to its rule.
+
+Owns only the joining; it must not hold rules itself.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Optional
+
+from ...diagnostics import Diagnostic
+from ...frontend import ast as A
+from .. import types as T
+from ..index import GlobalScope, Indexer
+from ..namespaces import qualify
+from .assignments import AssignmentRules
+from .calls import CallRules
+from .configuration import ConfigurationRules
+from .context import Context, RuleBase
+from .declarations import DeclarationRules
+from .expressions import ExpressionRules
+from .names import NameRules
+from .objects import ObjectRules
+from .results import CheckedProgram
+from .standard_calls import StandardCallRules
+from .statements import StatementRules
+
+
+def check(units: list[A.CompilationUnit]) -> tuple[CheckedProgram, list[Diagnostic]]:
+    """Index and check a whole program (all its files together)."""
+    units = qualify(units)
+    indexer = Indexer()
+    scope = indexer.index(units)
+    checker = Checker(scope, indexer)
+    program = CheckedProgram(units, scope, checker.types, checker.symbols)
+    for unit in units:
+        checker.check_unit(unit)
+    checker.check_overlaps()
+    return program, indexer.diags + checker.diags
+
+
+class Checker(DeclarationRules, ObjectRules, ConfigurationRules, StatementRules,
+              AssignmentRules, NameRules, ExpressionRules, CallRules, StandardCallRules,
+              RuleBase):
+    """Checks bodies, initial values and configurations against an indexed scope."""
+
+    def __init__(self, scope: GlobalScope, indexer: Indexer):
+        super().__init__(scope, indexer)
+        self._expr_rules: dict[type, Callable[[Any, Context, Optional[T.Type]], T.Type]] = {
+            A.IntegerLiteral: self._int_literal, A.RealLiteral: self._real_literal,
+            A.BoolLiteral: self._bool_literal, A.StringLiteral: self._string_literal,
+            A.DurationLiteral: self._duration_literal, A.DateTimeLiteral: self._datetime_literal,
+            A.EnumLiteral: self._enum_literal, A.Name: self._name, A.This: self._this,
+            A.DirectAddress: self._direct_address, A.QualifiedName: self._qualified_name,
+            A.Super: self._super, A.Member: self._member, A.BitAccess: self._bit_access,
+            A.Index: self._index, A.Deref: self._deref, A.Call: self._call_expr,
+            A.Unary: self._unary, A.Binary: self._binary,
+        }
+        self._stmt_rules: dict[type, Callable[[Any, Context], None]] = {
+            A.Assign: self._assign, A.CallStmt: self._call_stmt, A.If: self._if,
+            A.Case: self._case, A.For: self._for, A.While: self._while, A.Repeat: self._repeat,
+            A.Exit: self._exit, A.Continue: self._continue, A.Return: lambda s, ctx: None,
+        }

@@ -1,0 +1,179 @@
+"""Statements: assignments (:=, REF=, S=, R=), IF, CASE (labels, overlaps), FOR, WHILE,
+REPEAT, EXIT and CONTINUE, and unreachable code.
+
+Owns `StatementRules`. It must not decide whether a value may be stored (`assignments`)
+nor type expressions itself (`expressions`).
+"""
+
+from __future__ import annotations
+
+from typing import Optional
+
+from ...diagnostics import warning
+from ...frontend import ast as A
+from .. import types as T
+from ..constants import const_int
+from ..index import did_you_mean
+from .context import Context
+from .type_rules import refers_as, through_reference
+from .wording import an
+
+
+class StatementRules:
+    """Checks statement bodies."""
+
+    def _body(self, stmts: tuple[A.Stmt, ...], ctx: Context) -> None:
+        rules = self._stmt_rules
+        ended: Optional[A.Stmt] = None
+        for s in stmts:
+            if ended is not None:
+                self.diags.append(warning("W001", s.span, "this statement is never executed",
+                                          f"it follows {type(ended).__name__.upper()} at {ended.span}"))
+                ended = None
+            rules[type(s)](s, ctx)
+            if isinstance(s, (A.Return, A.Exit, A.Continue)):
+                ended = s
+
+    def _assign(self, s: A.Assign, ctx: Context) -> None:
+        target = self.target(s.target, ctx)
+        if s.op == "REF=":
+            sym = self.symbols.get(id(s.target))
+            t = getattr(sym, "type", target)
+            if not (isinstance(t, T.PointerType) and t.kind in ("REFERENCE", "REF_TO")) and \
+                    target is not T.ERROR:
+                self.err("E020", s.target.span, f"REF= needs a REFERENCE TO variable, not {target}")
+                self.expr(s.value, ctx)
+                return
+            source = self.expr(s.value, ctx)
+            if target is not T.ERROR and source is not T.ERROR and \
+                    not refers_as(source, t.target) and not (
+                        isinstance(source, T.PointerType) and refers_as(source.target, t.target)):
+                self.err("E020", s.value.span, f"REF= binds {an(t.target)}, not {an(source)}")
+            return
+        if s.op in ("S=", "R="):
+            if T.strip(target) is not T.BOOL and target is not T.ERROR:
+                self.err("E020", s.target.span, f"{s.op} sets or resets a BOOL, not {an(target)}")
+            self.assignable(T.BOOL, self.expr(s.value, ctx, T.BOOL), s.value)
+            return
+        source = self.expr(s.value, ctx, through_reference(target))
+        if s.op == "?=":
+            return
+        self.assignable(through_reference(target), source, s.value)
+
+    def _call_stmt(self, s: A.CallStmt, ctx: Context) -> None:
+        self.call(s.call, ctx, statement=True)
+
+    def _condition(self, cond: A.Expr, ctx: Context, what: str) -> None:
+        t = self.expr(cond, ctx, T.BOOL)
+        if T.strip(t) is not T.BOOL and t is not T.ERROR:
+            self.err("E024", cond.span, f"the condition of {what} must be BOOL, not {t}")
+
+    def _if(self, s: A.If, ctx: Context) -> None:
+        for i, branch in enumerate(s.branches):
+            self._condition(branch.condition, ctx, "IF" if i == 0 else "ELSIF")
+            self._body(branch.body, ctx)
+        if s.else_body is not None:
+            self._body(s.else_body, ctx)
+
+    def _case(self, s: A.Case, ctx: Context) -> None:
+        sel = self.expr(s.selector, ctx)
+        sel_s = T.strip(sel)
+        if sel is not T.ERROR and not isinstance(sel_s, (T.EnumType, T.IntLiteralType)) and not (
+                isinstance(sel_s, T.Elementary) and sel_s.is_integral):
+            self.err("E026", s.selector.span, f"a CASE selector must be an integer or an "
+                     f"enumeration, not {sel}")
+            sel = T.ERROR
+        seen: list[tuple[int, int, A.Node]] = []   # (low, high, label) of earlier labels
+        for branch in s.branches:
+            for label in branch.labels:
+                parts = (label.low, label.high) if isinstance(label, A.CaseRange) else (label,)
+                values = [self._case_label(p, sel, ctx) for p in parts]
+                if None in values:
+                    continue
+                low, high = values[0], values[-1]
+                if low > high:
+                    self.err("E026", label.span, f"empty range {low}..{high}")
+                    continue
+                clash = next((node for lo, hi, node in seen if lo <= high and low <= hi), None)
+                if clash is not None:
+                    shown = str(low) if low == high else f"{low}..{high}"
+                    self.diags.append(warning("W004", label.span,
+                                              f"CASE label {shown} overlaps an earlier label",
+                                              f"the earlier label is at {clash.span}; only the "
+                                              "first matching branch runs"))
+                seen.append((low, high, label))
+            self._body(branch.body, ctx)
+        if s.else_body is not None:
+            self._body(s.else_body, ctx)
+
+    def _case_label(self, label: A.Expr, sel: T.Type, ctx: Context) -> Optional[int]:
+        t = self.expr(label, ctx, sel if sel is not T.ERROR else None)
+        if sel is T.ERROR or t is T.ERROR:
+            return None
+        value = const_int(label, lambda e: self._enum_or_const(e, ctx))
+        if value is None:
+            self.err("E026", label.span, "a CASE label must be a constant")
+            return None
+        sel_s = T.strip(sel)
+        if isinstance(sel_s, T.EnumType):
+            if not (isinstance(t, T.EnumType) and t is sel_s):
+                self.err("E026", label.span, f"CASE label of type {t} for a selector of type {sel}")
+        elif isinstance(T.strip(t), T.EnumType) or not (
+                isinstance(t, T.IntLiteralType) or (isinstance(T.strip(t), T.Elementary)
+                                                    and T.strip(t).is_integral)):
+            self.err("E026", label.span, f"CASE label of type {t} for a selector of type {sel}")
+        elif isinstance(t, T.IntLiteralType) and not T.fits(value, sel_s):
+            self.err("E026", label.span, f"CASE label {value} is outside the range of {sel}")
+        return value
+
+    def _for(self, s: A.For, ctx: Context) -> None:
+        name = s.var.name
+        var = self._lookup_var(name, ctx)
+        counter_type: T.Type = T.ERROR
+        span = s.var.span
+        if var is None:
+            self.err("E010", span, f"unknown FOR counter '{name}'",
+                     *did_you_mean(name, self._visible_names(ctx)))
+        else:
+            var.used = True
+            self.symbols[id(s.var)] = var
+            self.types[id(s.var)] = var.type
+            counter_type = var.type
+            st = T.strip(counter_type)
+            if not (isinstance(st, T.Elementary) and st.is_integral) and counter_type is not T.ERROR:
+                self.err("E025", span, f"the FOR counter '{name}' must be an integer variable, "
+                         f"not {counter_type}")
+                counter_type = T.ERROR
+            elif var.constant:
+                self.err("E022", span, f"the FOR counter '{name}' is a CONSTANT")
+            elif var.section == "VAR_INPUT" and ctx.in_function and var.owner is ctx.pou:
+                self.err("E023", span, f"the FOR counter '{name}' is a VAR_INPUT of function "
+                         f"{ctx.pou.name}, which cannot be assigned")
+        for part in (s.start, s.end, s.step):
+            if part is not None:
+                t = self.expr(part, ctx, counter_type if counter_type is not T.ERROR else None)
+                if counter_type is not T.ERROR:
+                    self.assignable(counter_type, t, part)
+        ctx.loops += 1
+        self._body(s.body, ctx)
+        ctx.loops -= 1
+
+    def _while(self, s: A.While, ctx: Context) -> None:
+        self._condition(s.condition, ctx, "WHILE")
+        ctx.loops += 1
+        self._body(s.body, ctx)
+        ctx.loops -= 1
+
+    def _repeat(self, s: A.Repeat, ctx: Context) -> None:
+        ctx.loops += 1
+        self._body(s.body, ctx)
+        ctx.loops -= 1
+        self._condition(s.condition, ctx, "UNTIL")
+
+    def _exit(self, s: A.Exit, ctx: Context) -> None:
+        if ctx.loops == 0:
+            self.err("E040", s.span, "EXIT outside a loop")
+
+    def _continue(self, s: A.Continue, ctx: Context) -> None:
+        if ctx.loops == 0:
+            self.err("E041", s.span, "CONTINUE outside a loop")
