@@ -27,7 +27,8 @@ what generated code is made of (Code, Scope, ModuleCode), facts.py the facts abo
 and nodes they share, folding.py constant folding on generated text. This module holds the
 Generator's state, its output primitives (`emit`, `site`, `helper`) and the assembly of the
 module: type classes first, then the globals, the POUs with every base FB before the FBs
-that extend it, the statics, and the header.
+that extend it, the statics, and the header. It must not generate a class, a statement or
+an expression itself: each has its mixin.
 """
 
 from __future__ import annotations
