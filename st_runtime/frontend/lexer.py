@@ -28,12 +28,24 @@ COMMENT_NESTING = 8
 
 def nested_comment_pattern(depth: int) -> str:
     """A regex for `(* ... *)` comments nested up to `depth` levels (Python's re has no
-    recursion). Possessive loops keep a failed match linear in the comment length."""
-    plain = r"[^(*]|\((?!\*)|\*(?!\))"
-    pattern = r"\(\*(?:" + plain + r")*+\*\)"
+    recursion).
+
+    The body is an "unrolled loop", `[^(*]* (?:special [^(*]*)*`: `special` (a `(` not
+    opening a comment, a `*` not closing one, or a nested comment) and `[^(*]` start with
+    different characters, and neither can start `*)`. So a text matches in at most one
+    way, and a failed match backtracks over each character once: time linear in the
+    comment's length. (Memory too: `re` keeps an entry per `(`, `*` and nested comment
+    until the match ends.) No possessive quantifier or atomic group: before 3.11.5 `re`
+    got `(?:...)*+` wrong when an iteration failed part-way (CPython gh-106052), and
+    rejected every comment on Debian 12's Python 3.11.2."""
+    special = r"\((?!\*)|\*(?!\))"
+    pattern = r"\(\*[^(*]*(?:(?:" + special + r")[^(*]*)*\*\)"
     for _ in range(depth - 1):
-        pattern = r"\(\*(?:" + plain + "|" + pattern + r")*+\*\)"
+        pattern = r"\(\*[^(*]*(?:(?:" + special + "|" + pattern + r")[^(*]*)*\*\)"
     return pattern
+
+
+_COMMENT = nested_comment_pattern(COMMENT_NESTING)
 
 
 class StLexer(Lexer):
@@ -61,9 +73,18 @@ class StLexer(Lexer):
                 patterns.append(term)
         # Higher priority first; among equal priorities the grammar's order. Punctuation
         # comes after every regex (so `//` and `(*` open comments) and longest first.
-        patterns.sort(key=lambda t: -t.priority)
+        # BLOCK_COMMENT goes before all (no other terminal matches a `(*`, so no match
+        # changes): at each iteration of its loop `re` saves the marks of every group up
+        # to its own, which made a long comment four times slower as the fifth group.
+        patterns.sort(key=lambda t: (t.name != "BLOCK_COMMENT", -t.priority))
         punctuation.sort(key=lambda t: -len(t.pattern.value))
-        parts = [f"(?P<{t.name}>{t.pattern.to_regexp()})" for t in patterns]
+        # BLOCK_COMMENT from this module, not from the terminal: parser.py sets the
+        # terminal's pattern in `edit_terminals`, but lark's grammar cache stores the edited
+        # terminal under a key that leaves `edit_terminals` out, so a cache written by an
+        # older version would bring back its pattern.
+        regexps = [_COMMENT if t.name == "BLOCK_COMMENT" else t.pattern.to_regexp()
+                   for t in patterns]
+        parts = [f"(?P<{t.name}>{r})" for t, r in zip(patterns, regexps)]
         parts += [f"(?P<{t.name}>{re.escape(t.pattern.value)})" for t in punctuation]
         self.master = re.compile("|".join(parts))
         self.keywords = keywords
