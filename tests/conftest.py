@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import os
 import re
+import shutil
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -13,13 +16,29 @@ from st_runtime.semantics.checker import check
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT / "tests" / "corpus"
 EXPECT = re.compile(r"//\s*expect:\s*((?:[EW]\d{3}\s*)+)")
+_PYCACHE: list[str] = []
+
+
+def pytest_configure(config):
+    """The suite's child processes (the `stplc` of the CLI tests and of the doc snippets,
+    several hundred) share one bytecode cache in a temporary directory outside the
+    repository, even where the environment asks Python not to write bytecode
+    (PYTHONDONTWRITEBYTECODE): a speed trick that spares each of them compiling every
+    module of st_runtime from source again, about half a second a process."""
+    _PYCACHE.append(tempfile.mkdtemp(prefix="stplc-test-pycache-"))
+    os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+    os.environ["PYTHONPYCACHEPREFIX"] = _PYCACHE[-1]
+
+
+def pytest_unconfigure(config):
+    """Remove the shared bytecode cache."""
+    while _PYCACHE:
+        shutil.rmtree(_PYCACHE.pop(), ignore_errors=True)
 
 
 def copy_winder_without_scenarios(target: Path) -> Path:
     """A copy of programs/winder at `target` with an empty scenarios/ directory and no
     default scenario (nor the paper-method configuration, whose scenario lives there)."""
-    import shutil
-
     shutil.copytree(ROOT / "programs" / "winder", target,
                     ignore=shutil.ignore_patterns("scenarios", "paper_method"))
     (target / "scenarios").mkdir()
