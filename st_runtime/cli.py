@@ -63,8 +63,8 @@ def _build_parser() -> argparse.ArgumentParser:
                       help="run tests in N worker processes")
     test.add_argument("--junit", metavar="PATH", help="write a JUnit XML report to PATH")
     test.add_argument("--artifacts", metavar="DIR",
-                      help="where traces of failing scenarios are saved (default: beside "
-                      "each scenario)")
+                      help="where traces of failing scenarios are saved (default: "
+                      "stplc-scenarios in the system's temporary directory)")
     test.add_argument("--update-golden", action="store_true",
                       help="record the golden traces of matches_trace expectations instead of "
                       "comparing with them")
