@@ -4,8 +4,9 @@ Each class does, in `scan()`, the computation of one PROGRAM Main of this folder
 engineer would write it directly in Python, with the IEC semantics the engine promises
 (st_runtime/runtime/values.py), so that both give identical results scan after scan:
 
-- REAL: every store is rounded to IEEE single precision (`f32`, struct-based, overflow to
-  +-inf); the arithmetic in between is Python float, as in the engine.
+- REAL: every operation's result is rounded to IEEE single precision (`f32`,
+  struct-based, overflow to +-inf), as the PLC's FPU rounds each single-precision
+  instruction and the engine does; negation and ABS are exact and need none.
 - Integers: every store that can overflow wraps to its type in two's complement; stores
   that cannot (a loop counter, a FIND result, a sum of small positives checked against
   the limit) use the cheapest exact form. DINT division truncates toward zero and MOD takes
@@ -39,7 +40,8 @@ MASK32 = 0xFFFF_FFFF
 
 
 def f32(x: float) -> float:
-    """`x` rounded to single precision (a REAL store); overflow gives +-inf."""
+    """`x` rounded to single precision (a REAL operation's result, or a store); overflow
+    gives +-inf."""
     try:
         return _unpack(_pack(x))[0]
     except OverflowError:
@@ -94,12 +96,12 @@ class PiController:
         out_max = self.out_max
         out_min = self.out_min
         error = f32(setpoint - actual)
-        integrator = f32(self.integrator + self.ki * self.ts * error)
+        integrator = f32(self.integrator + f32(f32(self.ki * self.ts) * error))
         if integrator > out_max:
             integrator = out_max
         elif integrator < out_min:
             integrator = out_min
-        raw = f32(self.kp * error + integrator)
+        raw = f32(f32(self.kp * error) + integrator)
         if raw > out_max:
             out = out_max
             self.saturated = True
@@ -152,8 +154,8 @@ class PiLoop:
         sum_abs_e = 0.0
         for _ in range(200):
             u = step(sp, y)
-            y = f32(y + (ts / tau if tau else fdiv(ts, tau)) * (gain * u - y))
-            sum_abs_e = f32(sum_abs_e + abs(sp - y))
+            y = f32(y + f32(f32(ts / tau if tau else fdiv(ts, tau)) * f32(f32(gain * u) - y)))
+            sum_abs_e = f32(sum_abs_e + abs(f32(sp - y)))
             if pi.saturated:
                 sat_steps += 1
                 if sat_steps > DINT_MAX:

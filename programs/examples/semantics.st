@@ -21,7 +21,7 @@ VAR
     quotient : INT;        (* -7 / 2 truncates toward zero *)
     remainder : INT;       (* -7 MOD 2 takes the dividend's sign *)
     stalled : BOOL;        (* r + 1.0E-8 stored into a REAL is r again *)
-    lastBits : REAL;       (* x * 3.0 - 0.3: double intermediates, rounded on store *)
+    lastBits : REAL;       (* x * 3.0 - 0.3: each operation rounded to single precision *)
     roundUp : INT;         (* REAL_TO_INT(2.5): halves away from zero *)
     roundDown : INT;       (* REAL_TO_INT(-2.5) *)
     truncated : DINT;      (* TRUNC(-2.7) *)

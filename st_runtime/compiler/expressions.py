@@ -20,7 +20,7 @@ from ..semantics import types as T
 from ..runtime.values import to_real
 from .code import Code, Scope
 from .facts import int_bits, is_point_in_time, is_real, magnitude_bits, type_name, unit_factor
-from .folding import INTEGER_TEXT, folded_real, number_literal, wrap_text
+from .folding import INTEGER_TEXT, folded_real, number_literal, real_text, wrap_text
 
 
 class ExpressionsMixin:
@@ -107,10 +107,10 @@ class ExpressionsMixin:
 
     def _expr_RealLiteral(self, e: A.RealLiteral, scope: Scope) -> Code:
         value = L.real_value(e.text)
-        t = self.program.type_of(e)
-        if T.strip(t) is T.REAL:
-            value = to_real(value)
-        return Code(repr(value), 0, True)
+        single = T.strip(self.program.type_of(e)) is T.REAL
+        if single:
+            value = to_real(value)     # beyond the range of REAL: its infinity
+        return Code(real_text(value), 0, True, single=single)
 
     def _expr_BoolLiteral(self, e: A.BoolLiteral, scope: Scope) -> Code:
         return Code("True" if e.value else "False", 1, True)
@@ -211,23 +211,15 @@ class ExpressionsMixin:
             pyop = {"=": "==", "<>": "!="}.get(op, op)
             return Code(f"({left.text} {pyop} {right.text})", 1)
         real = is_real(t)
-        if real and op in ("+", "-", "*", "/"):
-            folded = folded_real(left.text, op, right.text)
-            if folded is not None:
-                return folded
-        if op == "**":
-            return Code(f"rt__expt({left.text}, {right.text})", 0)
+        if real and op in ("+", "-", "*", "/", "**"):
+            return self._real_operation(op, left, right, T.strip(t) is T.REAL)
         if op in ("/", "MOD") and not real and int_bits(t) is not None:
             divisor = self._positive_constant(e.right)
             if divisor is not None:
                 return self._by_constant(op, left, divisor, t, scope)
         if op == "/":
-            if real or not (int_bits(lt) and int_bits(rt)) and is_real(lt):
-                divisor = number_literal(right.text)
-                if divisor is not None and divisor != 0.0:
-                    # No division by zero to turn into ±inf/NaN: Python's own operator.
-                    return Code(f"({left.text} / {right.text})", 0)
-                return Code(f"rt__fdiv({left.text}, {right.text})", 0)
+            if not (int_bits(lt) and int_bits(rt)) and is_real(lt):
+                return self._real_operation(op, left, right, False)
             if int_bits(t) is not None and T.strip(t).category == "time":
                 if is_real(rt):
                     return Code(f"rt__real_to_int({left.text} / {right.text})", magnitude_bits(t))
@@ -239,10 +231,31 @@ class ExpressionsMixin:
                 (is_real(lt) or is_real(rt)):
             return Code(f"rt__real_to_int({left.text} * {right.text})", magnitude_bits(t))
         pyop = {"+": "+", "-": "-", "*": "*"}[op]
-        if real:
-            return Code(f"({left.text} {pyop} {right.text})", 0)
         bits = left.bits + right.bits if op == "*" else max(left.bits, right.bits) + 1
         return self._register(Code(f"({left.text} {pyop} {right.text})", bits), t)
+
+    def _real_operation(self, op: str, left: Code, right: Code, single: bool) -> Code:
+        """A REAL or LREAL + - * / or **. Python computes in double; a REAL operation's
+        result is then rounded to single precision, as the PLC's FPU rounds every
+        single-precision instruction (an operation of two singles computed in double and
+        rounded once is the correctly rounded single result: double has more than twice
+        the digits). Two literals are folded here with the same rounding."""
+        if op != "**":
+            folded = folded_real(left.text, op, right.text, single)
+            if folded is not None:
+                return folded
+        if op == "**":
+            text = f"rt__expt({left.text}, {right.text})"
+        elif op == "/":
+            divisor = number_literal(right.text)
+            # No division by zero to turn into ±inf/NaN: Python's own operator.
+            text = f"({left.text} / {right.text})" if divisor is not None and divisor != 0.0 \
+                else f"rt__fdiv({left.text}, {right.text})"
+        else:
+            text = f"({left.text} {op} {right.text})"
+        if not single:
+            return Code(text, 0)
+        return Code(f"rt__to_real({text})", 0, single=True)
 
     def _date_time_arithmetic(self, e: A.Binary, scope: Scope) -> Code:
         """`+` or `-` with a DATE, TOD or DT operand (and ADD_DT_TIME, SUB_DT_DT and the

@@ -45,18 +45,29 @@ def bcd_conversion(kind: str, value: Code, source: T.Type, target: T.Type) -> Co
     return Code(wrap_text(text, width, signed), magnitude_bits(target))
 
 
-def folded_real(left: str, op: str, right: str) -> Optional[Code]:
-    """`left op right` of two number literals, computed here in double precision as the
-    generated code would compute it (`TIME_TO_REAL(T#50ms) / 1000.0` becomes 0.05); None
-    unless both are literals and the result is finite."""
+def folded_real(left: str, op: str, right: str, single: bool) -> Optional[Code]:
+    """`left op right` of two number literals, computed here as the generated code would
+    compute it: in double precision, and then rounded to single precision when `single`
+    (a REAL operation: `TIME_TO_REAL(T#50ms) / 1000.0` becomes the REAL 0.05). A result
+    beyond the type's range is its infinity, as the FPU gives it (`REAL#3.0E38 * 10.0`);
+    None unless both are literals, and for a division by zero (left to the run time)."""
     a, b = number_literal(left), number_literal(right)
     if a is None or b is None or (op == "/" and b == 0.0):
         return None
     value = a + b if op == "+" else a - b if op == "-" else a * b if op == "*" else a / b
-    if not math.isfinite(value):
-        return None
-    return Code(repr(value) if value >= 0 else f"({value!r})", 0, simple=True,
-                single=to_real(value) == value)
+    if single:
+        value = to_real(value)
+    return Code(real_text(value), 0, simple=True, single=to_real(value) == value)
+
+
+def real_text(value: float) -> str:
+    """The Python text of a REAL or LREAL constant: its repr (in parentheses when it is
+    negative), or the prelude's names of the infinities and NaN, which have no literal."""
+    if math.isnan(value):
+        return "rt__nan"
+    if math.isinf(value):
+        return "rt__inf" if value > 0 else "(-rt__inf)"
+    return repr(value) if value >= 0 else f"({value!r})"
 
 
 FOLDABLE_CATEGORIES = ("bool", "signed", "unsigned", "bits", "real", "time")

@@ -29,6 +29,8 @@ b__isinstance = _builtins.isinstance
 b__type = _builtins.type
 b__object = _builtins.object
 
+rt__inf = _math.inf          # the constants a REAL literal or fold beyond the range gives
+rt__nan = _math.nan
 rt__to_real = _values.to_real
 rt__idiv = _values.idiv
 rt__imod = _values.imod

@@ -25,6 +25,9 @@ from .folding import (
 )
 
 
+# The types of the function inputs that an argument is stored into (see _as_input).
+_NUMBER_CATEGORIES = ("signed", "unsigned", "bits", "real")
+
 # The time and date functions that are an operator (ADD_DT_TIME(a, b) is a + b).
 _TIME_OPERATOR_FUNCTIONS = {
     "ADD_TIME": "+", "SUB_TIME": "-", "MUL_TIME": "*", "DIV_TIME": "/", "ADD_TOD_TIME": "+",
@@ -66,12 +69,14 @@ class StandardCallsMixin:
         if name in ("SQRT", "LN", "LOG", "EXP", "SIN", "COS", "TAN", "ASIN", "ACOS", "ATAN",
                     "ATAN2", "EXPT"):
             fn = self.helper(f"sf__{name.lower()}", f"SF.{name.lower()}")
+            if T.strip(t) is T.REAL:   # the single-precision result of the REAL function
+                return Code(f"rt__to_real({fn}({', '.join(texts)}))", 0, single=True)
             return Code(f"{fn}({', '.join(texts)})", 0)
         # A selection among REAL values gives one of them: exact when they all are.
         chosen = [a for a, _ in (args[1:] if name in ("SEL", "MUX") else args)]
         single = real and all(a.single or is_single_literal(a.text) for a in chosen)
-        if name == "ABS":
-            return self._register(Code(f"b__abs({texts[0]})", bits + 1), t) if not real \
+        if name == "ABS":     # an INT result holds ABS(-32768) as -32768, as on the PLC
+            return self._as_result(Code(f"b__abs({texts[0]})", bits + 1), t) if not real \
                 else Code(f"b__abs({texts[0]})", 0, single=single)
         if name in ("MAX", "MIN") and len(args) == 2:
             return Code(self._selection(name, args[0][0], args[1][0], scope), bits,
@@ -96,7 +101,7 @@ class StandardCallsMixin:
             node = reduce(lambda acc, a: A.Binary(op, acc, a.value, span=c.span), c.args[1:], folded)
             self.program.types[id(node)] = t
             self._type_fold(node, t)
-            return self.expr(node, scope)
+            return self.expr(node, scope)   # CODESYS's ADD is its + operator, and so on
         if name in ("GT", "GE", "EQ", "LE", "LT", "NE"):
             pyop = {"GT": ">", "GE": ">=", "EQ": "==", "LE": "<=", "LT": "<", "NE": "!="}[name]
             pairs = [f"({texts[i]} {pyop} {texts[i + 1]})" for i in range(len(texts) - 1)]
@@ -146,16 +151,39 @@ class StandardCallsMixin:
 
     def _shared_in_common_units(self, args: list[tuple[Code, T.Type]],
                                 params: list[SL.Param]) -> list[tuple[Code, T.Type]]:
-        """The arguments of a generic standard function with those of its shared type T
-        in T's units: MAX(T#1s, LTIME#2s) compares nanoseconds."""
+        """The arguments of a standard function as its inputs hold them. Those of its
+        shared type T are in T's units (MAX(T#1s, LTIME#2s) compares nanoseconds), and an
+        input of a number type is a store into it: the register value of an INT `k + 1`
+        wraps to the INT input (MAX(k + 1, 5) of k = 32767 is 5), an integer given to a
+        REAL input is rounded to a REAL."""
         common: Optional[T.Type] = None
         for (_, arg_type), p in zip(args, params):
             if p.shared:
                 common = arg_type if common is None else T.common_type(common, arg_type)
-        if common is None:
-            return args
-        return [(self._in_units_of(code, arg_type, common) if p.shared else code, arg_type)
+        if common is not None:
+            args = [(self._in_units_of(code, arg_type, common) if p.shared else code, arg_type)
+                    for (code, arg_type), p in zip(args, params)]
+        return [(self._as_input(code, arg_type, common if p.shared else arg_type), arg_type)
                 for (code, arg_type), p in zip(args, params)]
+
+    def _as_result(self, code: Code, t: T.Type) -> Code:
+        """The value a function returns in its result type `t`: an integer wraps to the
+        type's width, where an operator's value stays in the register (ABS(k + 1) of the
+        INT k = 32767 is -32768, `-(k + 1)` is 32768 until it is stored)."""
+        return self._as_input(code, t, t) if int_bits(t) is not None else code
+
+    def _as_input(self, code: Code, source: T.Type, target: Optional[T.Type]) -> Code:
+        """`code` stored into a function input of the number type `target` (anything else
+        is passed as it is)."""
+        t = T.strip(target) if target is not None else None
+        if not isinstance(t, T.Elementary) or t.category not in _NUMBER_CATEGORIES:
+            return code
+        text = self.coerce(code, source, t)
+        if text == code.text:
+            return code
+        if t.category == "real":
+            return Code(text, 0, single=t.bits == 32)
+        return Code(text, magnitude_bits(t), nonneg=t.category != "signed")
 
     def _test_call(self, name: str, c: A.Call, args: list[tuple[Code, T.Type]]) -> Code:
         """An assertion of an ST unit test: a call into the program's test log `TESTS__`

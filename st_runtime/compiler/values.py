@@ -11,7 +11,6 @@ Returns Python expressions; it must not emit lines.
 
 from __future__ import annotations
 
-import math
 from typing import Any, Optional
 
 from ..frontend import ast as A
@@ -21,7 +20,7 @@ from ..runtime.values import to_real
 from ..source import Span
 from .code import Code, Scope, py_name
 from .facts import fb_init_chain, int_bits, is_aggregate, is_real, magnitude_bits
-from .folding import number_literal, wrap_text
+from .folding import INTEGER_TEXT, number_literal, real_text, wrap_text
 
 
 class ValuesMixin:
@@ -225,9 +224,11 @@ class ValuesMixin:
                 if int_bits(source) is not None and magnitude_bits(source) > 53:
                     return f"rt__int_to_real({code.text})"   # LINT/ULINT: round once
                 constant = number_literal(code.text)
-                if constant is not None and math.isfinite(to_real(constant)) and \
-                        abs(constant) < (1 << 53):
-                    return repr(to_real(constant))          # rounded here, not at each store
+                if constant is not None and (abs(constant) < (1 << 53) or
+                                             not INTEGER_TEXT.fullmatch(code.text.strip("()"))):
+                    # Rounded here, not at each store; beyond the range, the infinity the
+                    # FPU stores. (An integer literal beyond 2**53 would be rounded twice.)
+                    return real_text(to_real(constant))
                 if is_real(source) and T.strip(source) is T.REAL and code.simple:
                     return code.text     # a REAL variable: it holds a single already
                 return f"rt__to_real({code.text})"
