@@ -178,6 +178,9 @@ class StandardCallsMixin:
         t = T.strip(target) if target is not None else None
         if not isinstance(t, T.Elementary) or t.category not in _NUMBER_CATEGORIES:
             return code
+        if t.category == "real" and int_bits(source) is not None and \
+                magnitude_bits(source) <= (24 if t.bits == 32 else 53):
+            return code     # an integer the REAL holds exactly computes as it is
         text = self.coerce(code, source, t)
         if text == code.text:
             return code
