@@ -1085,6 +1085,37 @@ _DOCS: tuple[CodeDoc, ...] = (
             END_CASE
         END_PROGRAM
         """),
+    _doc("W008", "FOR loop that never ends", """
+        The end value of the FOR loop is a constant equal to the largest value of the
+        counter's type and the step is a positive constant (or the smallest value, with a
+        negative step), as in FOR i := 0 TO 32767 with an INT counter. The loop runs while
+        the counter is not past the end, and a counter of that type is never past it:
+        after the last round the counter wraps (32767 + 1 is -32768) and the loop goes
+        on. CODESYS and TwinCAT document this endless loop; on the PLC the task's
+        watchdog stops it, and in stplc the scan's watchdog does. End the loop one step
+        earlier and handle the last value after it, or use a wider counter (DINT) for a
+        loop over the whole range of a narrower type.
+        """, """
+        PROGRAM Main
+        VAR
+            i : INT;
+            hits : DINT;
+        END_VAR
+            FOR i := 32760 TO 32767 DO
+                hits := hits + 1;
+            END_FOR
+        END_PROGRAM
+        """, """
+        PROGRAM Main
+        VAR
+            i : DINT;
+            hits : DINT;
+        END_VAR
+            FOR i := 32760 TO 32767 DO
+                hits := hits + 1;
+            END_FOR
+        END_PROGRAM
+        """),
 )
 
 CODES: dict[str, CodeDoc] = {d.code: d for d in _DOCS}

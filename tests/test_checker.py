@@ -296,6 +296,44 @@ def test_warnings_unreachable_unused_duplicate_label():
     assert all_codes("i : INT;", "CASE i OF 1: ; 1: ; END_CASE") == ["W004"]
 
 
+@pytest.mark.parametrize("decls, loop, warned", [
+    # The constant end is the counter type's limit in the direction of the step: W008.
+    ("i : INT;", "FOR i := 32760 TO 32767 DO END_FOR", True),
+    ("i : INT;", "FOR i := 0 TO INT#32767 BY 7 DO END_FOR", True),
+    ("i : INT; END_VAR VAR CONSTANT LAST : INT := 32767;", "FOR i := 0 TO LAST DO END_FOR", True),
+    ("i : INT;", "FOR i := 0 TO 32766 + 1 DO END_FOR", True),
+    ("i : INT;", "FOR i := 0 TO -32768 BY -1 DO END_FOR", True),
+    ("s : SINT;", "FOR s := 0 TO 127 DO END_FOR", True),
+    ("u : USINT;", "FOR u := 0 TO 255 BY 5 DO END_FOR", True),
+    ("w : WORD;", "FOR w := 0 TO 16#FFFF DO END_FOR", True),
+    ("d : DINT;", "FOR d := 0 TO 2147483647 DO END_FOR", True),
+    ("d : UDINT;", "FOR d := 1 TO 4294967295 DO END_FOR", True),
+    ("d : LINT;", "FOR d := 0 TO LINT#9223372036854775807 DO END_FOR", True),
+    # Not at the limit, stepping away from it, a variable end or step, a wider counter.
+    ("i : INT;", "FOR i := 32760 TO 32766 DO END_FOR", False),
+    ("i : INT;", "FOR i := 0 TO 32767 BY -1 DO END_FOR", False),
+    ("i : INT;", "FOR i := 0 TO -32768 DO END_FOR", False),
+    ("i : INT; n : INT;", "FOR i := 0 TO n DO END_FOR", False),
+    ("i : INT; n : INT;", "FOR i := 0 TO 32767 BY n DO END_FOR", False),
+    ("d : DINT;", "FOR d := 32760 TO 32767 DO END_FOR", False),
+    ("u : UINT;", "FOR u := 0 TO 65534 DO END_FOR", False),
+])
+def test_a_for_loop_that_cannot_pass_its_end_warns(decls, loop, warned):
+    got = all_codes(decls, loop)
+    assert [c for c in got if c != "W002"] == (["W008"] if warned else []), got
+
+
+def test_the_endless_for_warning_names_the_counter_its_type_and_the_end():
+    diags = diagnose(prog("i : INT;", "FOR i := 1 TO\n  32767 DO END_FOR"))
+    (d,) = diags
+    assert (d.code, d.is_error, d.span.line, d.span.column) == ("W008", False, 7, 3)
+    assert d.message == ("this FOR loop never ends: its counter 'i' cannot pass the end "
+                         "value 32767, the largest INT")
+    assert "INT holds -32768..32767" in d.notes[0]
+    down = diagnose(prog("s : SINT;", "FOR s := 0 TO -128 BY -2 DO END_FOR"))
+    assert [d.message.rsplit(",", 1)[1] for d in down] == [" the smallest SINT"]
+
+
 def test_duplicates_and_unknown_types():
     src = "FUNCTION_BLOCK A END_FUNCTION_BLOCK FUNCTION_BLOCK A END_FUNCTION_BLOCK"
     assert codes(src, errors_only=True) == ["E013"]

@@ -1,5 +1,5 @@
-"""Statements: assignments (:=, REF=, S=, R=), IF, CASE (labels, overlaps), FOR, WHILE,
-REPEAT, EXIT and CONTINUE, and unreachable code.
+"""Statements: assignments (:=, REF=, S=, R=), IF, CASE (labels, overlaps), FOR (and a
+FOR loop that never ends), WHILE, REPEAT, EXIT and CONTINUE, and unreachable code.
 
 Owns `StatementRules`. It must not decide whether a value may be stored (`assignments`)
 nor type expressions itself (`expressions`).
@@ -154,9 +154,34 @@ class StatementRules:
                 t = self.expr(part, ctx, counter_type if counter_type is not T.ERROR else None)
                 if counter_type is not T.ERROR:
                     self.assignable(counter_type, t, part)
+        if counter_type is not T.ERROR:
+            self._endless_for(s, T.strip(counter_type), ctx)
         ctx.loops += 1
         self._body(s.body, ctx)
         ctx.loops -= 1
+
+    def _endless_for(self, s: A.For, counter_type: T.Elementary, ctx: Context) -> None:
+        """W008 when the constant end is the largest value of the counter's type and the
+        constant step is positive (the smallest, and negative): the counter can never pass
+        the end, it wraps, and the loop never ends (CODESYS's help warns of exactly this)."""
+        def value(e: A.Expr) -> Optional[int]:
+            return const_int(e, lambda x: self._enum_or_const(x, ctx))
+        end = value(s.end)
+        step = 1 if s.step is None else value(s.step)
+        if end is None or not step or not T.fits(step, counter_type):
+            return
+        low, high = counter_type.range
+        if end != (high if step > 0 else low):
+            return
+        limit = "largest" if step > 0 else "smallest"
+        self.diags.append(warning(
+            "W008", s.end.span,
+            f"this FOR loop never ends: its counter '{s.var.name}' cannot pass the end "
+            f"value {end}, the {limit} {counter_type.name}",
+            f"{counter_type.name} holds {low}..{high}: the counter wraps instead, and the "
+            "loop goes on (on the PLC too; here the watchdog ends the scan)",
+            "end the loop one step earlier and handle the last value after it, or use a "
+            "wider counter"))
 
     def _while(self, s: A.While, ctx: Context) -> None:
         self._condition(s.condition, ctx, "WHILE")
