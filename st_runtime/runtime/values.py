@@ -15,23 +15,22 @@ Representation (decided once, used by the compiler, the standard library and the
 
 from __future__ import annotations
 
+import array
 import math
-import struct
 
-_F32 = struct.Struct("<f")
-_F32_MAX = 3.4028234663852886e38
-# Bound once: every REAL store of a computed value goes through to_real, and the two
-# attribute lookups on _F32 were a third of its cost.
-_pack_f32, _unpack_f32 = _F32.pack, _F32.unpack
 _EXACT_IN_REAL = 1 << 24    # integers up to this magnitude are exact in single precision
 
 
-def to_real(x: float) -> float:
+def to_real(x: float, _cell=array.array("f", (0.0,))) -> float:
     """Round to IEEE single precision (overflow gives ±inf, as a REAL store on a PLC)."""
-    try:
-        return _unpack_f32(_pack_f32(x))[0]
-    except OverflowError:
-        return math.copysign(math.inf, x)
+    # Speed trick: every REAL operation and store rounds here. Storing into a C float
+    # array rounds as the FPU does (to nearest even, ±inf beyond the range, subnormals
+    # kept) and costs about a quarter less than struct's pack and unpack, which also
+    # raise OverflowError where the FPU gives inf. The one cell is shared, yet a thread
+    # cannot come between the store and the load: neither runs Python code nor checks
+    # for a switch of the GIL (a free-threaded build would need a cell per thread).
+    _cell[0] = x
+    return _cell[0]
 
 
 def int_to_real(v: int) -> float:
