@@ -1,38 +1,65 @@
 """An independent reference model of IEC 61131-3 arithmetic, for the differential tests.
 
 Nothing here imports the engine: wrapping, truncating division, MOD, single-precision
-rounding and REAL-to-integer rounding are written out from the semantics the project has
-decided on (DESIGN.md and the differential-test issue):
+rounding, the standard functions and REAL-to-integer rounding are written out from the
+semantics the project has decided on (DESIGN.md "Semantics" and issue 19, "Bit-exact
+numerics"):
 
 - Integer stores wrap to the declared width (two's complement for signed types, modulo
   2**n for unsigned types).
 - Intermediate integer results live in a register, as CODESYS computes them on x86/ARM:
   an operation whose type is 32 bits or narrower is computed in 32-bit two's complement;
   the unsigned 32-bit type (UDINT) is computed modulo 2**32; LINT wraps at 64 bits signed,
-  ULINT modulo 2**64. Only the final store truncates to the target's width.
+  ULINT modulo 2**64. Only a store (or a function input, below) truncates to a width.
 - The type of a binary operation is the least type both operand types widen to (IEC's
   implicit-conversion table); an untyped literal takes the type of the other operand.
 - `/` truncates toward zero, MOD takes the sign of the dividend, and an integer division or
-  MOD by zero is a fault. REAL division is IEEE (x/0 = ±inf, 0/0 = NaN).
-- REAL and LREAL operations are computed in double; a store into a REAL (and a conversion
-  whose result is a REAL) rounds to IEEE single precision. A real literal takes the type of
-  the other operand (a REAL literal is the single-precision value nearest its decimal text).
-- REAL_TO_<int> rounds to nearest with halves away from zero; NaN, infinities and values
-  outside the target range are platform-dependent (`Unspecified`).
+  MOD by zero is a fault. Real division is IEEE (x/0 = ±inf, 0/0 = NaN).
+- "REAL is IEEE single precision, as the PLC's FPU computes it: every operation and every
+  standard function's REAL result rounds to single precision" (DESIGN.md; issue 19: SSE/VFP
+  single instructions, C `float`). So every REAL +, -, *, / is an IEEE single operation
+  (computed here with numpy.float32), its result beyond FLT_MAX is ±inf; unary minus is
+  exact. LREAL is IEEE double. REAL op LREAL is an LREAL operation on the REAL value widened
+  (exactly). A REAL literal is the single nearest its decimal text (±inf beyond the range),
+  an LREAL one the double nearest; a typed literal `REAL#1.5` is a REAL constant, and a
+  constant expression has the value it has at run time.
+- "A function input is a store into its type": the input type of MIN, MAX, LIMIT, SEL, MUX,
+  MOVE and ABS is the common type of their (shared) arguments (IEC's generic ANY_NUM /
+  ANY_ELEMENTARY resolution: the least type all argument types widen to, untyped literals
+  adapting); each argument is computed by the register rule above and then stored into
+  that type (a narrow integer wraps, an integer given to a real input becomes that real:
+  0 is 0.0, a real rounds) before the function sees it. A
+  function's result is a value of its type (ABS(INT#-32768) is -32768). A conversion
+  `X_TO_Y(e)` stores `e` into X first. SQRT, EXP, SIN, ATAN of a REAL (or of an integer
+  that widens to REAL) give the single nearest the exact result (SQRT exactly; the others
+  through the double libm result); of an LREAL (or DINT, UDINT) a double.
+- LIMIT(MN, IN, MX) is MIN(MAX(IN, MN), MX) (CODESYS and IEC define it so). SEL and MUX
+  give the selected input; a fault in an input they do not select is `Unspecified` (CODESYS
+  computes only the selected input's expression; stplc computes them all), and so is MUX
+  with K outside 0..n-1 (CODESYS passes the last input on; stplc faults, docs/running.md).
+- REAL_TO_<int> rounds to nearest with halves away from zero (CODESYS); NaN, infinities and
+  values outside the target range are platform-dependent (`Unspecified`), and so are MIN,
+  MAX and LIMIT of NaN or of +0.0 against -0.0.
 - AND, OR and XOR evaluate both operands; AND_THEN and OR_ELSE short-circuit.
 
-Expressions are small immutable trees (`Var`, `IntLit`, `RealLit`, `Neg`, `Bin`, `Cmp`,
-`Logic`, `Not`, `Conv`); `type_of` gives a tree's IEC type, `evaluate` its value, `store`
-the value a target variable holds afterwards, and `render` its Structured Text.
+Expressions are small immutable trees (`Var`, `IntLit`, `RealLit`, `TypedLit`, `Neg`,
+`Bin`, `Cmp`, `Logic`, `Not`, `Conv`, `Call`); `type_of` gives a tree's IEC type, `evaluate`
+its value, `store` the value a target variable holds afterwards, and `render` its
+Structured Text. Statement sequences (`Assign`, `ForLoop`) run with `execute` and render
+with `program_text`.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 from decimal import Decimal
 from fractions import Fraction
-from typing import Optional, Union
+from typing import Callable, Optional, Union
+
+import numpy as np
 
 
 # ------------------------------------------------------------------ types
@@ -124,7 +151,8 @@ class ModelFault(Exception):
 
 
 class Unspecified(Exception):
-    """The result is platform-dependent (REAL_TO_INT of NaN, ±inf or out of range)."""
+    """The result is platform-dependent (REAL_TO_INT of NaN, ±inf or out of range, MAX of
+    NaN, MUX with a negative K)."""
 
 
 def wrap(value: int, bits: int, signed: bool) -> int:
@@ -176,6 +204,7 @@ def iec_mod(a: int, b: int) -> int:
 _F32_MANTISSA = 24
 _F32_MIN_QUANTUM = -149          # exponent of the smallest subnormal
 _F32_OVERFLOW = Fraction(2) ** 128
+_FLT_MAX = 3.4028234663852886e38
 
 
 def f32(x: Union[float, int, Fraction]) -> float:
@@ -185,6 +214,8 @@ def f32(x: Union[float, int, Fraction]) -> float:
             return x
         if x == 0:
             return x            # keeps the sign of zero
+        if abs(x) <= _FLT_MAX and float(np.float32(x)) == x:
+            return x            # already a single (a shortcut: the rounding below is exact)
     exact = Fraction(x)
     if exact == 0:
         return 0.0
@@ -220,6 +251,73 @@ def ieee_div(a: float, b: float) -> float:
     return a / b
 
 
+def is_single(x: float) -> bool:
+    """True when the float `x` is a value a REAL holds (NaN and ±inf included)."""
+    return math.isnan(x) or float(np.float32(x)) == x
+
+
+def real_arith(op: str, a: float, b: float, t: IecType) -> float:
+    """`a op b` as an operation of real type `t`: one IEEE single-precision operation for
+    REAL (numpy.float32: the result rounded to nearest-even, beyond FLT_MAX ±inf), one
+    double operation for LREAL."""
+    if t == LREAL:
+        if op == "+":
+            return a + b
+        if op == "-":
+            return a - b
+        if op == "*":
+            return a * b
+        if op == "/":
+            return ieee_div(a, b)
+        raise ValueError(f"{op} on {t}")
+    assert is_single(a) and is_single(b), (a, b)
+    x, y = np.float32(a), np.float32(b)
+    with np.errstate(all="ignore"):
+        if op == "+":
+            r = x + y
+        elif op == "-":
+            r = x - y
+        elif op == "*":
+            r = x * y
+        elif op == "/":
+            r = x / y
+        else:
+            raise ValueError(f"{op} on {t}")
+    assert r.dtype == np.float32
+    return float(r)
+
+
+def _libm(name: str, x: float) -> float:
+    """The double result of a standard function, IEEE style (NaN or ±inf, no exception)."""
+    if math.isnan(x):
+        return x
+    if name == "SQRT":
+        return math.nan if x < 0 else math.sqrt(x)
+    if name == "EXP":
+        try:
+            return math.exp(x)
+        except OverflowError:
+            return math.inf
+    if name == "SIN":
+        return math.nan if math.isinf(x) else math.sin(x)
+    if name == "ATAN":
+        return math.atan(x)
+    raise ValueError(name)
+
+
+def real_function(name: str, x: float, t: IecType) -> float:
+    """SQRT/EXP/SIN/ATAN of `x` with result type `t`: for REAL the single nearest the
+    exact result (SQRT as the FPU's single square root, correctly rounded; the others
+    rounded from the double libm result), for LREAL the double result."""
+    if t == LREAL:
+        return _libm(name, x)
+    assert is_single(x), x
+    if name == "SQRT":
+        with np.errstate(all="ignore"):
+            return float(np.sqrt(np.float32(x)))
+    return f32(_libm(name, x))
+
+
 def round_half_away(x: float) -> int:
     """The integer nearest `x`, halves rounded away from zero (exact)."""
     exact = Fraction(x)
@@ -249,6 +347,13 @@ class IntLit:
 @dataclass(frozen=True)
 class RealLit:
     text: str                    # decimal text as written in ST (no sign)
+
+
+@dataclass(frozen=True)
+class TypedLit:
+    """A typed real literal, `REAL#1.5` or `LREAL#1.0E300`: a constant of that type."""
+    type: IecType
+    text: str                    # decimal text (no sign)
 
 
 @dataclass(frozen=True)
@@ -290,13 +395,26 @@ class Conv:
 
 
 @dataclass(frozen=True)
+class Call:
+    """A call of a standard function with positional arguments: MIN, MAX (2 or more), LIMIT
+    (MN, IN, MX), ABS, MOVE, SEL (G, IN0, IN1), MUX (K, IN0, ...), SQRT, EXP, SIN, ATAN."""
+    name: str
+    args: tuple
+
+
+@dataclass(frozen=True)
 class Paren:
     """Redundant parentheses, as a user may write them; no effect on the value."""
     inner: "Expr"
 
 
-Expr = Union[Var, IntLit, RealLit, Neg, Bin, Cmp, Logic, Not, Conv, Paren]
+Expr = Union[Var, IntLit, RealLit, TypedLit, Neg, Bin, Cmp, Logic, Not, Conv, Call, Paren]
 LITERALS = (IntLit, RealLit)
+SELECTORS = ("SEL", "MUX")                       # the first argument selects
+REAL_FUNCTIONS = ("SQRT", "EXP", "SIN", "ATAN")  # IN: ANY_REAL, result the same type
+GENERIC_FUNCTIONS = ("MIN", "MAX", "LIMIT", "ABS", "MOVE") + SELECTORS
+_ARITY = {"LIMIT": (3, 3), "ABS": (1, 1), "MOVE": (1, 1), "SEL": (3, 3), "MIN": (2, 99),
+          "MAX": (2, 99), "MUX": (2, 99), **{n: (1, 1) for n in REAL_FUNCTIONS}}
 
 
 def is_literal(e: Expr) -> bool:
@@ -306,9 +424,28 @@ def is_literal(e: Expr) -> bool:
     return isinstance(e, LITERALS)
 
 
+@functools.lru_cache(maxsize=4096)
 def real_literal_value(text: str, t: IecType) -> float:
+    """The REAL (single nearest, ±inf beyond the range) or LREAL a decimal text denotes."""
     exact = Fraction(Decimal(text))
-    return f32(exact) if t == REAL else float(exact)
+    if t == REAL:
+        return f32(exact)
+    try:
+        return float(exact)      # correctly rounded
+    except OverflowError:
+        return math.inf
+
+
+def literal_int(e: Expr) -> Optional[int]:
+    """The value of an untyped integer literal (possibly negated or parenthesised)."""
+    sign = 1
+    while isinstance(e, (Neg, Paren)):
+        if isinstance(e, Neg):
+            sign = -sign
+            e = e.operand
+        else:
+            e = e.inner
+    return sign * e.value if isinstance(e, IntLit) else None
 
 
 # ------------------------------------------------------------------ typing
@@ -322,8 +459,10 @@ def type_of(e: Expr, context: Optional[IecType] = None) -> IecType:
     """The IEC type of `e`; `context` is the type an untyped literal takes."""
     if isinstance(e, Paren):
         return type_of(e.inner, context)
-    if isinstance(e, Var):
+    if isinstance(e, (Var, TypedLit)):
         return e.type
+    if isinstance(e, Call):
+        return input_type(e)
     if isinstance(e, IntLit):
         if context is None:
             raise TypeRuleError("integer literal without context")
@@ -358,12 +497,64 @@ def _operand_type(left: Expr, right: Expr) -> IecType:
     return t
 
 
+def shared_args(c: Call) -> tuple:
+    """The arguments of `c` that take the common input type (all but SEL's G, MUX's K)."""
+    return c.args[1:] if c.name in SELECTORS else c.args
+
+
+def input_type(c: Call) -> IecType:
+    """The type of the inputs (and of the result) of a standard function call: the least
+    type all its typed shared arguments widen to (untyped literals adapt to it); for the
+    ANY_REAL functions, an integer argument's type promoted to REAL (or LREAL)."""
+    low, high = _ARITY[c.name]
+    if not low <= len(c.args) <= high:
+        raise TypeRuleError(f"{c.name} of {len(c.args)} arguments")
+    if c.name == "SEL" and type_of(c.args[0]) != BOOL:
+        raise TypeRuleError("SEL needs a BOOL G")
+    if c.name == "MUX" and (is_literal(c.args[0]) or not type_of(c.args[0]).is_int):
+        raise TypeRuleError("MUX needs an integer variable K")
+    if c.name in REAL_FUNCTIONS:
+        (arg,) = c.args
+        if is_literal(arg):
+            raise TypeRuleError(f"{c.name} of a literal")
+        a = type_of(arg)
+        if a.is_real:
+            return a
+        if not a.is_int:
+            raise TypeRuleError(f"{c.name} of {a}")
+        return REAL if widens(a, REAL) else LREAL
+    common: Optional[IecType] = None
+    typed = []
+    for a in shared_args(c):
+        if is_literal(a):
+            continue
+        t = type_of(a)
+        if t == BOOL:
+            raise TypeRuleError(f"{c.name} of BOOL (not modelled)")
+        typed.append(t)
+        common = t if common is None else join(common, t)
+        if common is None:
+            raise TypeRuleError(f"{c.name}: no common type")
+    if common is None:
+        raise TypeRuleError(f"{c.name} of literals only")
+    for a in shared_args(c):
+        if not is_literal(a):
+            continue
+        n = literal_int(a)
+        if n is None and not common.is_real:
+            raise TypeRuleError(f"{c.name}: real literal among {common} arguments")
+        if n is not None and common.is_int and not all(t.fits(n) for t in typed):
+            raise TypeRuleError(f"{c.name}: literal {n} does not fit every argument type")
+    return common
+
+
 # ------------------------------------------------------------------ evaluation
 
 
 def evaluate(e: Expr, t: Optional[IecType] = None) -> Union[int, float, bool]:
     """The value of `e` computed as type `t` (default: its own type). Integer values are
-    register contents (see `register`); REAL and LREAL values are doubles."""
+    register contents (see `register`); REAL and LREAL values are Python floats, a REAL
+    one always a single-precision value (or ±inf, NaN)."""
     own = type_of(e, t)
     t = own if t is None else t
     if isinstance(e, Paren):
@@ -371,7 +562,7 @@ def evaluate(e: Expr, t: Optional[IecType] = None) -> Union[int, float, bool]:
     if isinstance(e, (Cmp, Logic, Not)):
         return _evaluate_bool(e)
     if t.is_real:
-        return _as_real(e, own)
+        return _as_real(e, own, t)
     return _convert_int(_evaluate_int(e, own), own, t)
 
 
@@ -382,10 +573,14 @@ def _convert_int(value: int, source: IecType, target: IecType) -> int:
     return to_register(value, target)
 
 
-def _as_real(e: Expr, own: IecType) -> float:
+def _as_real(e: Expr, own: IecType, t: IecType) -> float:
+    """`e` (of type `own`) as an operand of a real operation of type `t`: a REAL value
+    widens exactly to LREAL; an integer (register) value converts to the nearest REAL or
+    LREAL."""
     if own.is_real:
         return _evaluate_real(e, own)
-    return float(_evaluate_int(e, own))      # an integer operand of a REAL operation
+    value = _evaluate_int(e, own)
+    return f32(value) if t == REAL else float(value)
 
 
 def _evaluate_int(e: Expr, t: IecType) -> int:
@@ -399,6 +594,8 @@ def _evaluate_int(e: Expr, t: IecType) -> int:
         return to_register(-_evaluate_int(e.operand, t), t)
     if isinstance(e, Conv):
         return _conversion(e)
+    if isinstance(e, Call):
+        return _call(e)
     if isinstance(e, Bin):
         a = evaluate(e.left, t)
         b = evaluate(e.right, t)
@@ -425,25 +622,72 @@ def _evaluate_real(e: Expr, t: IecType) -> float:
         return float(e.init)
     if isinstance(e, RealLit):
         return real_literal_value(e.text, t)
+    if isinstance(e, TypedLit):
+        return real_literal_value(e.text, e.type)
     if isinstance(e, IntLit):
         return float(e.value) if t == LREAL else f32(e.value)
     if isinstance(e, Neg):
-        return -_evaluate_real(e.operand, t)
+        return -_evaluate_real(e.operand, t)      # exact: flips the sign bit
     if isinstance(e, Conv):
         return _conversion(e)
+    if isinstance(e, Call):
+        return _call(e)
     if isinstance(e, Bin):
-        a = evaluate(e.left, t)
-        b = evaluate(e.right, t)
-        if e.op == "+":
-            return a + b
-        if e.op == "-":
-            return a - b
-        if e.op == "*":
-            return a * b
-        if e.op == "/":
-            return ieee_div(a, b)
-        raise ValueError(f"{e.op} on {t}")
+        return real_arith(e.op, evaluate(e.left, t), evaluate(e.right, t), t)
     raise TypeError(e)
+
+
+def function_input(e: Expr, t: IecType) -> Union[int, float]:
+    """The value a function input of type `t` holds when given `e`: `e` computed (register
+    rule inside it), then stored into `t`."""
+    value = evaluate(e, t)
+    if t.is_int:
+        return wrap(value, t.bits, t.signed)
+    return f32(value) if t == REAL else float(value)
+
+
+def _call(c: Call) -> Union[int, float]:
+    t = input_type(c)
+    if c.name in REAL_FUNCTIONS:
+        return real_function(c.name, function_input(c.args[0], t), t)
+    if c.name in SELECTORS:
+        inputs = c.args[1:]
+        if c.name == "SEL":
+            k = 1 if _evaluate_bool(c.args[0]) else 0
+        else:
+            kt = type_of(c.args[0])
+            k = wrap(evaluate(c.args[0]), kt.bits, kt.signed)
+            if not 0 <= k < len(inputs):
+                raise Unspecified(f"MUX with K = {k} of 0..{len(inputs) - 1}")
+        value = function_input(inputs[k], t)
+        for other in inputs[:k] + inputs[k + 1:]:
+            try:
+                function_input(other, t)
+            except ModelFault as fault:
+                raise Unspecified(f"{c.name}: {fault} in an input not selected") from None
+            except Unspecified:
+                pass                          # a value nobody uses
+        return value
+    values = [function_input(a, t) for a in c.args]
+    if c.name == "MOVE":
+        return values[0]
+    if c.name == "ABS":
+        v = values[0]
+        return wrap(abs(v), t.bits, t.signed) if t.is_int else abs(v)
+    if t.is_real:
+        if any(math.isnan(v) for v in values):
+            raise Unspecified(f"{c.name} of NaN")
+        if any(v == 0 and math.copysign(1.0, v) < 0 for v in values) and \
+                any(v == 0 and math.copysign(1.0, v) > 0 for v in values):
+            raise Unspecified(f"{c.name} of +0.0 and -0.0")
+    if c.name == "MIN":
+        return min(values)
+    if c.name == "MAX":
+        return max(values)
+    if c.name == "LIMIT":
+        mn, x, mx = values
+        return min(max(x, mn), mx)
+    raise ValueError(c.name)
 
 
 def _conversion(e: Conv) -> Union[int, float]:
@@ -451,6 +695,11 @@ def _conversion(e: Conv) -> Union[int, float]:
     if type_of(e.arg, source) != source:
         raise TypeRuleError(f"{source}_TO_{target} of a {type_of(e.arg, source)}")
     value = evaluate(e.arg, source)
+    # the input of X_TO_Y is a store into X
+    if source.is_int:
+        value = wrap(value, source.bits, source.signed)
+    elif source == REAL:
+        value = f32(value)
     if source.is_int and target.is_int:
         return wrap(value, target.bits, target.signed)
     if source.is_int and target.is_real:
@@ -535,6 +784,10 @@ def render(e: Expr) -> str:
         return str(e.value)
     if isinstance(e, RealLit):
         return e.text
+    if isinstance(e, TypedLit):
+        return f"{e.type.name}#{e.text}"
+    if isinstance(e, Call):
+        return f"{e.name}({', '.join(render(a) for a in e.args)})"
     if isinstance(e, Neg):
         return "-" + _operand(e.operand, _PRIMARY)
     if isinstance(e, Not):
@@ -558,7 +811,7 @@ def variables(e: Expr) -> list[Var]:
     """Every variable of `e`, in order of appearance."""
     if isinstance(e, Var):
         return [e]
-    if isinstance(e, (IntLit, RealLit)):
+    if isinstance(e, (IntLit, RealLit, TypedLit)):
         return []
     if isinstance(e, (Neg, Not)):
         return variables(e.operand)
@@ -566,7 +819,28 @@ def variables(e: Expr) -> list[Var]:
         return variables(e.inner)
     if isinstance(e, Conv):
         return variables(e.arg)
+    if isinstance(e, Call):
+        return [v for a in e.args for v in variables(a)]
     return variables(e.left) + variables(e.right)
+
+
+def map_vars(e: Expr, f: Callable[[Var], Expr]) -> Expr:
+    """`e` with every variable leaf `v` replaced by `f(v)` (in order of appearance)."""
+    if isinstance(e, Var):
+        return f(e)
+    if isinstance(e, (IntLit, RealLit, TypedLit)):
+        return e
+    if isinstance(e, Neg):
+        return Neg(map_vars(e.operand, f))
+    if isinstance(e, Not):
+        return Not(map_vars(e.operand, f))
+    if isinstance(e, Paren):
+        return Paren(map_vars(e.inner, f))
+    if isinstance(e, Conv):
+        return Conv(e.source, e.target, map_vars(e.arg, f))
+    if isinstance(e, Call):
+        return Call(e.name, tuple(map_vars(a, f) for a in e.args))
+    return type(e)(e.op, map_vars(e.left, f), map_vars(e.right, f))
 
 
 def real_text(x: float) -> str:
@@ -598,3 +872,69 @@ def program(e: Expr, target: IecType) -> str:
     decls = [f"    {v.name} : {v.type.name} := {init_text(v)};" for v in variables(e)]
     return ("PROGRAM Main\nVAR\n" + "\n".join(decls) + f"\n    r : {target.name};\nEND_VAR\n"
             f"r := {render(e)};\nEND_PROGRAM\n")
+
+
+# ------------------------------------------------------------------ statement sequences
+
+
+@dataclass(frozen=True)
+class Assign:
+    """`target := value;`"""
+    target: Var
+    value: Expr
+
+
+@dataclass(frozen=True)
+class ForLoop:
+    """`FOR counter := start TO stop DO body END_FOR;` (step 1, start <= stop, the body does
+    not assign the counter)."""
+    counter: Var
+    start: int
+    stop: int
+    body: tuple
+
+
+Statement = Union[Assign, ForLoop]
+
+
+def bind(e: Expr, env: dict) -> Expr:
+    """`e` with each variable's value taken from `env` (name -> current value)."""
+    return map_vars(e, lambda v: dataclasses.replace(v, init=env[v.name])
+                    if v.name in env else v)
+
+
+def execute(declared: list[Var], statements: list[Statement]) -> dict:
+    """The value of every declared variable after one run of `statements` (raises
+    ModelFault / Unspecified). A FOR counter's value after its loop is implementation-
+    defined (issue 19): it is None here."""
+    env = {v.name: v.init for v in declared}
+    for s in statements:
+        _execute(s, env)
+    return env
+
+
+def _execute(s: Statement, env: dict) -> None:
+    if isinstance(s, Assign):
+        env[s.target.name] = store(bind(s.value, env), s.target.type)
+        return
+    for i in range(s.start, s.stop + 1):
+        env[s.counter.name] = i
+        for b in s.body:
+            _execute(b, env)
+    env[s.counter.name] = None
+
+
+def statement_text(s: Statement, indent: str = "") -> str:
+    if isinstance(s, Assign):
+        return f"{indent}{s.target.name} := {render(s.value)};"
+    body = "\n".join(statement_text(b, indent + "    ") for b in s.body)
+    return (f"{indent}FOR {s.counter.name} := {s.start} TO {s.stop} DO\n{body}\n"
+            f"{indent}END_FOR;")
+
+
+def program_text(declared: list[Var], statements: list[Statement]) -> str:
+    """A PROGRAM Main declaring `declared` (with their initial values) and running
+    `statements`."""
+    decls = [f"    {v.name} : {v.type.name} := {init_text(v)};" for v in declared]
+    body = "\n".join(statement_text(s) for s in statements)
+    return "PROGRAM Main\nVAR\n" + "\n".join(decls) + f"\nEND_VAR\n{body}\nEND_PROGRAM\n"

@@ -180,7 +180,9 @@ class StandardCallsMixin:
             return code
         if t.category == "real" and int_bits(source) is not None and \
                 magnitude_bits(source) <= (24 if t.bits == 32 else 53):
-            return code     # an integer the REAL holds exactly computes as it is
+            # An integer the type holds exactly: made a float, nothing to round (MAX(i, 0.5)
+            # of the INT 0 is the REAL 0.0, not the integer 0; -MAX(...) is then -0.0).
+            return Code(f"b__float({code.text})", 0, single=magnitude_bits(source) <= 24)
         text = self.coerce(code, source, t)
         if text == code.text:
             return code

@@ -234,6 +234,9 @@ class ValuesMixin:
                 return f"rt__to_real({code.text})"
             if int_bits(source) is not None:
                 return f"b__float({code.text})"
+            digits = code.text.strip("()")
+            if isinstance(T.strip(source), T.IntLiteralType) and INTEGER_TEXT.fullmatch(digits):
+                return real_text(float(int(digits)))   # a double, rounded once
             return code.text
         if isinstance(t, T.StringType):
             if code.strlen is not None and code.strlen <= t.length:

@@ -20,6 +20,11 @@ from .context import Context
 from .type_rules import CMP_OPS, LOGIC_OPS, binary_type, is_integral, through_reference
 from .wording import an, binary_hint, expr_text, range_text
 
+# The least magnitude that rounds to infinity in single precision: the largest REAL
+# (2**128 - 2**104) plus half its last unit. REAL#3.4028235E38, FLT_MAX as C prints it,
+# is a little above the largest REAL and rounds down to it.
+_REAL_OVERFLOW = 2.0**128 - 2.0**103
+
 
 class ExpressionRules:
     """Types expressions."""
@@ -62,7 +67,7 @@ class ExpressionRules:
         if t is None or t.category != "real":
             self.err("E007", e.span, f"'{e.type_name}#' cannot prefix a real literal")
             return T.ERROR
-        if t is T.REAL and abs(value) > 3.4028234663852886e38:
+        if t is T.REAL and abs(value) >= _REAL_OVERFLOW:
             self.err("E007", e.span, f"{e.text} is too large for REAL")
             return T.ERROR
         return t
