@@ -1,57 +1,41 @@
-"""An independent reference model of IEC 61131-3 arithmetic, for the differential tests.
+"""An independent reference model of IEC 61131-3 expressions, for the differential tests.
 
-Nothing here imports the engine: wrapping, truncating division, MOD, single-precision
-rounding, the standard functions and REAL-to-integer rounding are written out from the
-semantics the project has decided on (DESIGN.md "Semantics" and issue 19, "Bit-exact
-numerics"):
+Expressions are small immutable trees (`Var`, `IntLit`, `RealLit`, `TypedLit`, `Neg`,
+`Bin`, `Cmp`, `Logic`, `Not`, `Conv`, `Call`, `Paren`); `type_of` gives a tree's IEC type,
+`evaluate` its value, `store` the value a target variable holds afterwards, and
+`variables` / `map_vars` walk its variable leaves. The types and the arithmetic on values
+(wrapping, the integer register, single-precision rounding) are `iec_numbers`'; the
+Structured Text and statement sequences are `iec_programs`'. Nothing here imports the
+engine; the rules for expressions, from the semantics the project has decided on
+(DESIGN.md "Semantics" and issue 19, "Bit-exact numerics"):
 
-- Integer stores wrap to the declared width (two's complement for signed types, modulo
-  2**n for unsigned types).
-- Intermediate integer results live in a register, as CODESYS computes them on x86/ARM:
-  an operation whose type is 32 bits or narrower is computed in 32-bit two's complement;
-  the unsigned 32-bit type (UDINT) is computed modulo 2**32; LINT wraps at 64 bits signed,
-  ULINT modulo 2**64. Only a store (or a function input, below) truncates to a width.
 - The type of a binary operation is the least type both operand types widen to (IEC's
   implicit-conversion table); an untyped literal takes the type of the other operand.
-- `/` truncates toward zero, MOD takes the sign of the dividend, and an integer division or
-  MOD by zero is a fault. Real division is IEEE (x/0 = ±inf, 0/0 = NaN).
-- "REAL is IEEE single precision, as the PLC's FPU computes it: every operation and every
-  standard function's REAL result rounds to single precision" (DESIGN.md; issue 19: SSE/VFP
-  single instructions, C `float`). So every REAL +, -, *, / is an IEEE single operation
-  (computed here with numpy.float32), its result beyond FLT_MAX is ±inf; unary minus is
-  exact. LREAL is IEEE double. REAL op LREAL is an LREAL operation on the REAL value widened
-  (exactly). A REAL literal is the single nearest its decimal text (±inf beyond the range),
+- REAL op LREAL is an LREAL operation on the REAL value widened (exactly); unary minus is
+  exact. A REAL literal is the single nearest its decimal text (±inf beyond the range),
   an LREAL one the double nearest; a typed literal `REAL#1.5` is a REAL constant, and a
   constant expression has the value it has at run time.
 - "A function input is a store into its type": the input type of MIN, MAX, LIMIT, SEL, MUX,
   MOVE and ABS is the common type of their (shared) arguments (IEC's generic ANY_NUM /
   ANY_ELEMENTARY resolution: the least type all argument types widen to, untyped literals
-  adapting); each argument is computed by the register rule above and then stored into
+  adapting); each argument is computed by the register rule and then stored into
   that type (a narrow integer wraps, an integer given to a real input becomes that real:
   0 is 0.0, a real rounds) before the function sees it. A
   function's result is a value of its type (ABS(INT#-32768) is -32768). A conversion
   `X_TO_Y(e)` stores `e` into X first. SQRT, EXP, SIN, ATAN of a REAL (or of an integer
-  that widens to REAL) give the single nearest the exact result (SQRT exactly; the others
-  through the double libm result); of an LREAL (or DINT, UDINT) a double.
+  that widens to REAL) have a REAL result; of an LREAL (or DINT, UDINT) an LREAL one.
 - LIMIT(MN, IN, MX) is MIN(MAX(IN, MN), MX) (CODESYS and IEC define it so). SEL and MUX
   give the selected input; a fault in an input they do not select is `Unspecified` (CODESYS
   computes only the selected input's expression; stplc computes them all), and so is MUX
   with K outside 0..n-1 (CODESYS passes the last input on; stplc faults, docs/running.md).
-- REAL_TO_<int> rounds to nearest with halves away from zero (CODESYS); NaN, infinities and
-  values outside the target range are platform-dependent (`Unspecified`), and so are MIN,
-  MAX and LIMIT of NaN or of +0.0 against -0.0.
+- REAL_TO_<int> of NaN, infinities and values outside the target range is
+  platform-dependent (`Unspecified`), and so are MIN, MAX and LIMIT of NaN or of +0.0
+  against -0.0.
 - AND, OR and XOR evaluate both operands; AND_THEN and OR_ELSE short-circuit.
-
-Expressions are small immutable trees (`Var`, `IntLit`, `RealLit`, `TypedLit`, `Neg`,
-`Bin`, `Cmp`, `Logic`, `Not`, `Conv`, `Call`); `type_of` gives a tree's IEC type, `evaluate`
-its value, `store` the value a target variable holds afterwards, and `render` its
-Structured Text. Statement sequences (`Assign`, `ForLoop`) run with `execute` and render
-with `program_text`.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import functools
 import math
 from dataclasses import dataclass
@@ -59,273 +43,9 @@ from decimal import Decimal
 from fractions import Fraction
 from typing import Callable, Optional, Union
 
-import numpy as np
-
-
-# ------------------------------------------------------------------ types
-
-
-@dataclass(frozen=True)
-class IecType:
-    name: str
-    kind: str          # 'signed', 'unsigned', 'real' or 'bool'
-    bits: int
-
-    @property
-    def is_int(self) -> bool:
-        return self.kind in ("signed", "unsigned")
-
-    @property
-    def is_real(self) -> bool:
-        return self.kind == "real"
-
-    @property
-    def signed(self) -> bool:
-        return self.kind == "signed"
-
-    @property
-    def low(self) -> int:
-        return -(1 << (self.bits - 1)) if self.signed else 0
-
-    @property
-    def high(self) -> int:
-        return (1 << (self.bits - 1)) - 1 if self.signed else (1 << self.bits) - 1
-
-    def fits(self, value: int) -> bool:
-        return self.low <= value <= self.high
-
-    def __str__(self) -> str:
-        return self.name
-
-
-SINT = IecType("SINT", "signed", 8)
-INT = IecType("INT", "signed", 16)
-DINT = IecType("DINT", "signed", 32)
-LINT = IecType("LINT", "signed", 64)
-USINT = IecType("USINT", "unsigned", 8)
-UINT = IecType("UINT", "unsigned", 16)
-UDINT = IecType("UDINT", "unsigned", 32)
-ULINT = IecType("ULINT", "unsigned", 64)
-REAL = IecType("REAL", "real", 32)
-LREAL = IecType("LREAL", "real", 64)
-BOOL = IecType("BOOL", "bool", 1)
-
-INT_TYPES = (SINT, INT, DINT, LINT, USINT, UINT, UDINT, ULINT)
-REAL_TYPES = (REAL, LREAL)
-NUMERIC_TYPES = INT_TYPES + REAL_TYPES
-BY_NAME = {t.name: t for t in NUMERIC_TYPES + (BOOL,)}
-
-# IEC 61131-3 (3rd edition) implicit conversions among the types used here.
-_IMPLICIT = {
-    SINT: (INT, DINT, LINT, REAL, LREAL),
-    INT: (DINT, LINT, REAL, LREAL),
-    DINT: (LINT, LREAL),
-    LINT: (),
-    USINT: (UINT, UDINT, ULINT, INT, DINT, LINT, REAL, LREAL),
-    UINT: (UDINT, ULINT, DINT, LINT, REAL, LREAL),
-    UDINT: (ULINT, LINT, LREAL),
-    ULINT: (),
-    REAL: (LREAL,),
-    LREAL: (),
-}
-
-
-def widens(source: IecType, target: IecType) -> bool:
-    """True when a `source` value converts implicitly to `target` (or they are equal)."""
-    return source == target or target in _IMPLICIT.get(source, ())
-
-
-def join(a: IecType, b: IecType) -> Optional[IecType]:
-    """The least type both `a` and `b` widen to (integers meet in an integer type), or None."""
-    pool = INT_TYPES if a.is_int and b.is_int else NUMERIC_TYPES
-    common = [t for t in pool if widens(a, t) and widens(b, t)]
-    least = [t for t in common if all(widens(t, u) for u in common)]
-    return least[0] if least else None
-
-
-# ------------------------------------------------------------------ arithmetic
-
-
-class ModelFault(Exception):
-    """The model predicts a run-time fault (integer division or MOD by zero)."""
-
-
-class Unspecified(Exception):
-    """The result is platform-dependent (REAL_TO_INT of NaN, ±inf or out of range, MAX of
-    NaN, MUX with a negative K)."""
-
-
-def wrap(value: int, bits: int, signed: bool) -> int:
-    """`value` reduced modulo 2**bits, in the signed (two's complement) or unsigned range."""
-    modulus = 1 << bits
-    value %= modulus
-    if signed and value >= modulus >> 1:
-        value -= modulus
-    return value
-
-
-# How USINT and UINT operations are computed. The decision reads "computed in 32-bit two's
-# complement (for unsigned 32-bit types: modulo 2**32)": USINT/UINT operands are promoted
-# to a signed 32-bit register, as C promotes unsigned char/short to int. Setting this to
-# False models the other conceivable reading (every unsigned type modulo 2**32).
-NARROW_UNSIGNED_IN_SIGNED_REGISTER = True
-
-
-def register(t: IecType) -> tuple[int, bool]:
-    """(width, signed) of the register an operation of integer type `t` is computed in."""
-    if t.bits <= 32:
-        if t.kind == "unsigned":
-            return 32, t.bits < 32 and NARROW_UNSIGNED_IN_SIGNED_REGISTER
-        return 32, True
-    return 64, t.signed
-
-
-def to_register(value: int, t: IecType) -> int:
-    width, signed = register(t)
-    return wrap(value, width, signed)
-
-
-def truncating_div(a: int, b: int) -> int:
-    """a / b rounded toward zero (exact for any size of integer)."""
-    if b == 0:
-        raise ModelFault("division by zero")
-    q = abs(a) // abs(b)
-    return q if (a < 0) == (b < 0) else -q
-
-
-def iec_mod(a: int, b: int) -> int:
-    """a MOD b with the sign of the dividend: a = (a / b) * b + a MOD b."""
-    if b == 0:
-        raise ModelFault("MOD by zero")
-    r = abs(a) % abs(b)
-    return r if a >= 0 else -r
-
-
-_F32_MANTISSA = 24
-_F32_MIN_QUANTUM = -149          # exponent of the smallest subnormal
-_F32_OVERFLOW = Fraction(2) ** 128
-_FLT_MAX = 3.4028234663852886e38
-
-
-def f32(x: Union[float, int, Fraction]) -> float:
-    """The IEEE single-precision value nearest `x` (ties to even; beyond the range ±inf)."""
-    if isinstance(x, float):
-        if math.isnan(x) or math.isinf(x):
-            return x
-        if x == 0:
-            return x            # keeps the sign of zero
-        if abs(x) <= _FLT_MAX and float(np.float32(x)) == x:
-            return x            # already a single (a shortcut: the rounding below is exact)
-    exact = Fraction(x)
-    if exact == 0:
-        return 0.0
-    negative = exact < 0
-    magnitude = -exact if negative else exact
-    # e such that 2**(e-1) <= magnitude < 2**e
-    e = magnitude.numerator.bit_length() - magnitude.denominator.bit_length()
-    if Fraction(2) ** e <= magnitude:
-        e += 1
-    elif Fraction(2) ** (e - 1) > magnitude:
-        e -= 1
-    quantum = max(e - _F32_MANTISSA, _F32_MIN_QUANTUM)
-    scaled = magnitude / (Fraction(2) ** quantum)
-    n = math.floor(scaled)
-    rest = scaled - n
-    if rest > Fraction(1, 2) or (rest == Fraction(1, 2) and n % 2 == 1):
-        n += 1
-    value = Fraction(n) * Fraction(2) ** quantum
-    if value >= _F32_OVERFLOW:
-        result = math.inf
-    else:
-        result = float(value)          # exact: at most 24 significant bits
-    return -result if negative else result
-
-
-def ieee_div(a: float, b: float) -> float:
-    """IEEE double division, x/0 giving ±inf and 0/0 (or NaN/0) NaN."""
-    if b == 0:
-        if a == 0 or math.isnan(a):
-            return math.nan
-        negative = (math.copysign(1.0, a) < 0) != (math.copysign(1.0, b) < 0)
-        return -math.inf if negative else math.inf
-    return a / b
-
-
-def is_single(x: float) -> bool:
-    """True when the float `x` is a value a REAL holds (NaN and ±inf included)."""
-    return math.isnan(x) or float(np.float32(x)) == x
-
-
-def real_arith(op: str, a: float, b: float, t: IecType) -> float:
-    """`a op b` as an operation of real type `t`: one IEEE single-precision operation for
-    REAL (numpy.float32: the result rounded to nearest-even, beyond FLT_MAX ±inf), one
-    double operation for LREAL."""
-    if t == LREAL:
-        if op == "+":
-            return a + b
-        if op == "-":
-            return a - b
-        if op == "*":
-            return a * b
-        if op == "/":
-            return ieee_div(a, b)
-        raise ValueError(f"{op} on {t}")
-    assert is_single(a) and is_single(b), (a, b)
-    x, y = np.float32(a), np.float32(b)
-    with np.errstate(all="ignore"):
-        if op == "+":
-            r = x + y
-        elif op == "-":
-            r = x - y
-        elif op == "*":
-            r = x * y
-        elif op == "/":
-            r = x / y
-        else:
-            raise ValueError(f"{op} on {t}")
-    assert r.dtype == np.float32
-    return float(r)
-
-
-def _libm(name: str, x: float) -> float:
-    """The double result of a standard function, IEEE style (NaN or ±inf, no exception)."""
-    if math.isnan(x):
-        return x
-    if name == "SQRT":
-        return math.nan if x < 0 else math.sqrt(x)
-    if name == "EXP":
-        try:
-            return math.exp(x)
-        except OverflowError:
-            return math.inf
-    if name == "SIN":
-        return math.nan if math.isinf(x) else math.sin(x)
-    if name == "ATAN":
-        return math.atan(x)
-    raise ValueError(name)
-
-
-def real_function(name: str, x: float, t: IecType) -> float:
-    """SQRT/EXP/SIN/ATAN of `x` with result type `t`: for REAL the single nearest the
-    exact result (SQRT as the FPU's single square root, correctly rounded; the others
-    rounded from the double libm result), for LREAL the double result."""
-    if t == LREAL:
-        return _libm(name, x)
-    assert is_single(x), x
-    if name == "SQRT":
-        with np.errstate(all="ignore"):
-            return float(np.sqrt(np.float32(x)))
-    return f32(_libm(name, x))
-
-
-def round_half_away(x: float) -> int:
-    """The integer nearest `x`, halves rounded away from zero (exact)."""
-    exact = Fraction(x)
-    magnitude = abs(exact)
-    n = math.floor(magnitude)
-    if magnitude - n >= Fraction(1, 2):
-        n += 1
-    return -n if exact < 0 else n
+from iec_numbers import (BOOL, LREAL, REAL, IecType, ModelFault, f32, iec_mod, join,
+                         real_arith, real_function, round_half_away, to_register,
+                         truncating_div, widens, wrap)
 
 
 # ------------------------------------------------------------------ expression trees
@@ -551,9 +271,14 @@ def input_type(c: Call) -> IecType:
 # ------------------------------------------------------------------ evaluation
 
 
+class Unspecified(Exception):
+    """The result is platform-dependent (REAL_TO_INT of NaN, ±inf or out of range, MAX of
+    NaN, MUX with a negative K)."""
+
+
 def evaluate(e: Expr, t: Optional[IecType] = None) -> Union[int, float, bool]:
     """The value of `e` computed as type `t` (default: its own type). Integer values are
-    register contents (see `register`); REAL and LREAL values are Python floats, a REAL
+    register contents (see `iec_numbers.register`); REAL and LREAL values are Python floats, a REAL
     one always a single-precision value (or ±inf, NaN)."""
     own = type_of(e, t)
     t = own if t is None else t
@@ -754,57 +479,7 @@ def store(e: Expr, target: IecType) -> Union[int, float, bool]:
     return f32(value) if target == REAL else value
 
 
-# ------------------------------------------------------------------ Structured Text
-
-
-_PRECEDENCE = {"OR": 1, "OR_ELSE": 1, "XOR": 2, "AND": 3, "AND_THEN": 3,
-               "=": 4, "<>": 4, "<": 5, ">": 5, "<=": 5, ">=": 5,
-               "+": 6, "-": 6, "*": 7, "/": 7, "MOD": 7}
-_UNARY = 8
-_PRIMARY = 9
-
-
-def _precedence(e: Expr) -> int:
-    if isinstance(e, (Bin, Cmp, Logic)):
-        return _PRECEDENCE[e.op]
-    if isinstance(e, (Neg, Not)):
-        return _UNARY
-    if isinstance(e, IntLit) and e.value < 0:
-        return _UNARY
-    return _PRIMARY
-
-
-def render(e: Expr) -> str:
-    """ST source for `e`, with the parentheses precedence needs (plus any `Paren`)."""
-    if isinstance(e, Paren):
-        return f"({render(e.inner)})"
-    if isinstance(e, Var):
-        return e.name
-    if isinstance(e, IntLit):
-        return str(e.value)
-    if isinstance(e, RealLit):
-        return e.text
-    if isinstance(e, TypedLit):
-        return f"{e.type.name}#{e.text}"
-    if isinstance(e, Call):
-        return f"{e.name}({', '.join(render(a) for a in e.args)})"
-    if isinstance(e, Neg):
-        return "-" + _operand(e.operand, _PRIMARY)
-    if isinstance(e, Not):
-        return "NOT " + _operand(e.operand, _PRIMARY)
-    if isinstance(e, Conv):
-        return f"{e.source.name}_TO_{e.target.name}({render(e.arg)})"
-    if isinstance(e, (Bin, Cmp, Logic)):
-        p = _PRECEDENCE[e.op]
-        left_needs = p if not isinstance(e, Cmp) else p + 1     # no chained comparisons
-        right_needs = p + 1
-        return f"{_operand(e.left, left_needs)} {e.op} {_operand(e.right, right_needs)}"
-    raise TypeError(e)
-
-
-def _operand(e: Expr, needed: int) -> str:
-    text = render(e)
-    return text if _precedence(e) >= needed else f"({text})"
+# ------------------------------------------------------------------ walking the trees
 
 
 def variables(e: Expr) -> list[Var]:
@@ -841,100 +516,3 @@ def map_vars(e: Expr, f: Callable[[Var], Expr]) -> Expr:
     if isinstance(e, Call):
         return Call(e.name, tuple(map_vars(a, f) for a in e.args))
     return type(e)(e.op, map_vars(e.left, f), map_vars(e.right, f))
-
-
-def real_text(x: float) -> str:
-    """An ST literal (without sign) that reads back as exactly the float `x`."""
-    text = repr(abs(x))
-    if "e" in text or "E" in text:
-        mantissa, exponent = text.lower().split("e")
-        if "." not in mantissa:
-            mantissa += ".0"
-        return f"{mantissa}E{int(exponent)}"
-    if "." not in text:
-        text += ".0"
-    return text
-
-
-def init_text(v: Var) -> str:
-    if v.text is not None:
-        return v.text
-    if v.type == BOOL:
-        return "TRUE" if v.init else "FALSE"
-    if v.type.is_real:
-        text = real_text(float(v.init))
-        return "-" + text if math.copysign(1.0, v.init) < 0 else text
-    return str(v.init)
-
-
-def program(e: Expr, target: IecType) -> str:
-    """A PROGRAM Main that declares the variables of `e` and stores `e` into `r`."""
-    decls = [f"    {v.name} : {v.type.name} := {init_text(v)};" for v in variables(e)]
-    return ("PROGRAM Main\nVAR\n" + "\n".join(decls) + f"\n    r : {target.name};\nEND_VAR\n"
-            f"r := {render(e)};\nEND_PROGRAM\n")
-
-
-# ------------------------------------------------------------------ statement sequences
-
-
-@dataclass(frozen=True)
-class Assign:
-    """`target := value;`"""
-    target: Var
-    value: Expr
-
-
-@dataclass(frozen=True)
-class ForLoop:
-    """`FOR counter := start TO stop DO body END_FOR;` (step 1, start <= stop, the body does
-    not assign the counter)."""
-    counter: Var
-    start: int
-    stop: int
-    body: tuple
-
-
-Statement = Union[Assign, ForLoop]
-
-
-def bind(e: Expr, env: dict) -> Expr:
-    """`e` with each variable's value taken from `env` (name -> current value)."""
-    return map_vars(e, lambda v: dataclasses.replace(v, init=env[v.name])
-                    if v.name in env else v)
-
-
-def execute(declared: list[Var], statements: list[Statement]) -> dict:
-    """The value of every declared variable after one run of `statements` (raises
-    ModelFault / Unspecified). A FOR counter's value after its loop is implementation-
-    defined (issue 19): it is None here."""
-    env = {v.name: v.init for v in declared}
-    for s in statements:
-        _execute(s, env)
-    return env
-
-
-def _execute(s: Statement, env: dict) -> None:
-    if isinstance(s, Assign):
-        env[s.target.name] = store(bind(s.value, env), s.target.type)
-        return
-    for i in range(s.start, s.stop + 1):
-        env[s.counter.name] = i
-        for b in s.body:
-            _execute(b, env)
-    env[s.counter.name] = None
-
-
-def statement_text(s: Statement, indent: str = "") -> str:
-    if isinstance(s, Assign):
-        return f"{indent}{s.target.name} := {render(s.value)};"
-    body = "\n".join(statement_text(b, indent + "    ") for b in s.body)
-    return (f"{indent}FOR {s.counter.name} := {s.start} TO {s.stop} DO\n{body}\n"
-            f"{indent}END_FOR;")
-
-
-def program_text(declared: list[Var], statements: list[Statement]) -> str:
-    """A PROGRAM Main declaring `declared` (with their initial values) and running
-    `statements`."""
-    decls = [f"    {v.name} : {v.type.name} := {init_text(v)};" for v in declared]
-    body = "\n".join(statement_text(s) for s in statements)
-    return "PROGRAM Main\nVAR\n" + "\n".join(decls) + f"\nEND_VAR\n{body}\nEND_PROGRAM\n"
