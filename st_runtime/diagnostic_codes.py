@@ -1116,6 +1116,31 @@ _DOCS: tuple[CodeDoc, ...] = (
             END_FOR
         END_PROGRAM
         """),
+    _doc("W009", "real literal beyond the range of REAL", """
+        A real literal written without a type takes the type its context gives it, and
+        here that is REAL: the operand of a REAL operation, a REAL variable's value or
+        initial value. Its magnitude is beyond the largest REAL (3.4028235E38), so as a
+        REAL it is infinity, on the PLC's FPU as in stplc, and so is every result computed
+        from it. The program still runs; most often the value was meant as an LREAL.
+        Declare the variable LREAL, or write the literal as LREAL#1.0E39 in an LREAL
+        expression.
+        """, """
+        PROGRAM Main
+        VAR
+            scale : REAL := 2.0;
+            big : REAL;
+        END_VAR
+            big := scale * 1.0E39;
+        END_PROGRAM
+        """, """
+        PROGRAM Main
+        VAR
+            scale : LREAL := 2.0;
+            big : LREAL;
+        END_VAR
+            big := scale * 1.0E39;
+        END_PROGRAM
+        """),
 )
 
 CODES: dict[str, CodeDoc] = {d.code: d for d in _DOCS}

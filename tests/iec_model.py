@@ -25,9 +25,10 @@ engine; the rules for expressions, from the semantics the project has decided on
   `X_TO_Y(e)` stores `e` into X first. SQRT, EXP, SIN, ATAN of a REAL (or of an integer
   that widens to REAL) have a REAL result; of an LREAL (or DINT, UDINT) an LREAL one.
 - LIMIT(MN, IN, MX) is MIN(MAX(IN, MN), MX) (CODESYS and IEC define it so). SEL and MUX
-  give the selected input; a fault in an input they do not select is `Unspecified` (CODESYS
-  computes only the selected input's expression; stplc computes them all), and so is MUX
-  with K outside 0..n-1 (CODESYS passes the last input on; stplc faults, docs/running.md).
+  compute only the input they select (the CODESYS and TwinCAT help: "CODESYS computes only
+  the expression which precedes IN_K"), so a fault in another input does not happen; MUX
+  with K beyond its last input passes the last one on (the same help), and a negative K,
+  which the help leaves undefined, is `Unspecified`.
 - REAL_TO_<int> of NaN, infinities and values outside the target range is
   platform-dependent (`Unspecified`), and so are MIN, MAX and LIMIT of NaN or of +0.0
   against -0.0.
@@ -43,7 +44,7 @@ from decimal import Decimal
 from fractions import Fraction
 from typing import Callable, Optional, Union
 
-from iec_numbers import (BOOL, LREAL, REAL, IecType, ModelFault, f32, iec_mod, join,
+from iec_numbers import (BOOL, LREAL, REAL, IecType, f32, iec_mod, join,
                          real_arith, real_function, round_half_away, to_register,
                          truncating_div, widens, wrap)
 
@@ -382,17 +383,10 @@ def _call(c: Call) -> Union[int, float]:
         else:
             kt = type_of(c.args[0])
             k = wrap(evaluate(c.args[0]), kt.bits, kt.signed)
-            if not 0 <= k < len(inputs):
-                raise Unspecified(f"MUX with K = {k} of 0..{len(inputs) - 1}")
-        value = function_input(inputs[k], t)
-        for other in inputs[:k] + inputs[k + 1:]:
-            try:
-                function_input(other, t)
-            except ModelFault as fault:
-                raise Unspecified(f"{c.name}: {fault} in an input not selected") from None
-            except Unspecified:
-                pass                          # a value nobody uses
-        return value
+            if k < 0:
+                raise Unspecified(f"MUX with K = {k}")
+            k = min(k, len(inputs) - 1)
+        return function_input(inputs[k], t)
     values = [function_input(a, t) for a in c.args]
     if c.name == "MOVE":
         return values[0]

@@ -125,11 +125,9 @@ def rt__nonnull(ref: Any, site: int) -> Any:
     return ref
 
 
-def rt__mux(k: int, site: int, *inputs: Any) -> Any:
-    """MUX: the K-th input (0-based), checked."""
-    if 0 <= k < len(inputs):
-        return inputs[k]
-    raise SiteFault(site, f"MUX selector {k} outside 0..{len(inputs) - 1}")
+def rt__mux_negative(k: int, site: int) -> Any:
+    """Raise the fault for a negative MUX selector (one beyond the inputs selects the last)."""
+    raise SiteFault(site, f"MUX selector {k} is negative")
 
 
 def rt__fdiv(a: float, b: float) -> float:

@@ -87,11 +87,12 @@ class StandardCallsMixin:
             low, value, high = (a for a, _ in args)
             bounded = Code(self._selection("MAX", low, value, scope), bits)
             return Code(self._selection("MIN", bounded, high, scope), bits, single=single)
+        # SEL and MUX compute only the input they select, as CODESYS and TwinCAT document
+        # (SEL(FALSE, a, x / 0) is a, no division fault).
         if name == "SEL":
-            return Code(f"(({texts[1]}, {texts[2]})[{texts[0]}])", bits, single=single)
+            return Code(f"({texts[2]} if {texts[0]} else {texts[1]})", bits, single=single)
         if name == "MUX":
-            site = self.site(c.span, "MUX selector")
-            return Code(f"rt__mux({texts[0]}, {site}, {', '.join(texts[1:])})", bits)
+            return Code(self._multiplexed(args[0][0], texts[1:], c, scope), bits, single=single)
         if name == "MOVE":
             return args[0][0]
         if name in ("ADD", "MUL", "SUB", "DIV", "MOD"):
@@ -292,6 +293,18 @@ class StandardCallsMixin:
         b_first, b = self._once(second, scope)
         test = "<" if name == "MAX" else ">"
         return f"({b} if {a_first} {test} {b_first} else {a})"
+
+    def _multiplexed(self, selector: Code, inputs: list[str], c: A.Call, scope: Scope) -> str:
+        """MUX(K, IN0, ..., INn) as a chain of conditional expressions: the K-th input, the
+        last one for a K beyond it (CODESYS passes INn on), a located fault for a negative
+        K, which CODESYS leaves undefined."""
+        first, k = self._once(selector, scope)
+        site = self.site(c.span, "MUX selector")
+        last = len(inputs) - 1      # at least 1: the checker wants two inputs or more
+        chain = f"{inputs[last]} if {k} >= {last} else rt__mux_negative({k}, {site})"
+        for i in range(last - 1, -1, -1):
+            chain = f"{inputs[i]} if {first if i == 0 else k} == {i} else {chain}"
+        return f"({chain})"
 
     def _type_fold(self, node: A.Binary, t: T.Type) -> None:
         if isinstance(node.left, A.Binary) and id(node.left) not in self.program.types:

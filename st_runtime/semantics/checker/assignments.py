@@ -47,6 +47,7 @@ class AssignmentRules:
                 return True
         elif isinstance(s, T.RealLiteralType):
             if isinstance(t, T.Elementary) and t.category == "real":
+                self.warn_real_overflow(expr, t)
                 return True
         elif T.widens(source, target):
             return True

@@ -321,3 +321,16 @@ class ExpressionRules:
             e = e.operand
         if isinstance(self.types.get(id(e)), (T.IntLiteralType, T.RealLiteralType)):
             self.types[id(e)] = t
+            self.warn_real_overflow(e, t)
+
+    def warn_real_overflow(self, e: A.Expr, t: T.Type) -> None:
+        """W009 for an untyped real literal (possibly negated) that becomes a REAL beyond
+        the range of REAL: the FPU makes it infinity, almost always a typing mistake."""
+        while isinstance(e, A.Unary) and e.op == "-":
+            e = e.operand
+        if isinstance(e, A.RealLiteral) and T.strip(t) is T.REAL and \
+                abs(L.real_value(e.text)) >= _REAL_OVERFLOW:
+            self.diags.append(warning(
+                "W009", e.span, f"the real literal {e.text} is beyond the range of REAL: "
+                "as a REAL it is infinity",
+                "a REAL holds magnitudes up to 3.4028235E38; for a larger value use an LREAL"))
