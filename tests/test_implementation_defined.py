@@ -196,8 +196,6 @@ def test_shifts_of_bit_strings_fill_with_zeros_in_the_operand_width(tmp_path, de
     assert run_body(tmp_path, decls, f"r := {call};").read("r") == expected
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="stplc's SHR shifts a signed "
-                   "operand's bit pattern logically (SHR(INT#-16, 2) = 16380)")
 @pytest.mark.parametrize("type_name", ["SINT", "INT", "DINT", "LINT"])
 def test_shr_of_a_signed_value_is_arithmetic(tmp_path, type_name):
     # CODESYS V2.3 help, "SHR": for signed data types such as INT an arithmetic shift is

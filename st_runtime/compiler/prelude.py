@@ -146,8 +146,12 @@ def rt__expt(a: float, b: float) -> float:
 
 
 def rt__shift_op(kind: str, width: int, signed: bool):
-    """SHL/SHR/ROL/ROR for one bit width (bit strings are unsigned)."""
+    """SHL/SHR/ROL/ROR for one bit width (bit strings are unsigned). SHR of a signed
+    integer is an arithmetic shift, filling with its sign bit, as CODESYS documents it
+    (SHR(INT#-16, 2) is -4); the others shift the bit pattern of the operand's width."""
     mask = (1 << width) - 1
+    if signed and kind == "SHR":
+        return lambda v, n: v >> n if n < width else (-1 if v < 0 else 0)
 
     def shl(v: int, n: int) -> int:
         return ((v & mask) << n) & mask if n < width else 0
