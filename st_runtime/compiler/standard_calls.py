@@ -59,7 +59,7 @@ class StandardCallsMixin:
         args = self._args_in_order(tuple(p for p in f.params), c, scope) if any(
             a.name for a in c.args) else [(self.expr(a.value, scope), self.program.type_of(a.value))
                                           for a in c.args]
-        args = self._shared_in_common_units(args, params)
+        args = self._as_inputs(args, params)
         texts = [a.text for a, _ in args]
         name = f.name
         if name in SL.TEST_FUNCTIONS:
@@ -150,13 +150,13 @@ class StandardCallsMixin:
             return Code(f"({binding} is not None)", 1)
         raise CompileError(c.span, f"the standard function {name} is not supported yet")
 
-    def _shared_in_common_units(self, args: list[tuple[Code, T.Type]],
-                                params: list[SL.Param]) -> list[tuple[Code, T.Type]]:
+    def _as_inputs(self, args: list[tuple[Code, T.Type]],
+                   params: list[SL.Param]) -> list[tuple[Code, T.Type]]:
         """The arguments of a standard function as its inputs hold them. Those of its
         shared type T are in T's units (MAX(T#1s, LTIME#2s) compares nanoseconds), and an
         input of a number type is a store into it: the register value of an INT `k + 1`
         wraps to the INT input (MAX(k + 1, 5) of k = 32767 is 5), an integer given to a
-        REAL input is rounded to a REAL."""
+        REAL input becomes a REAL."""
         common: Optional[T.Type] = None
         for (_, arg_type), p in zip(args, params):
             if p.shared:
