@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from st_runtime.runtime.faults import PlcFault
-from st_runtime.runtime.program import LoadError, load
+from st_runtime.runtime.program import load
 
 
 def run_body(tmp_path: Path, decls: str, body: str, watchdog_s: float = 1.0):
@@ -167,14 +167,15 @@ def test_ctd_does_not_count_below_zero(tmp_path):
     assert (main.read("d.CV"), main.read("d.Q")) == (0, True)
 
 
-@pytest.mark.xfail(strict=True, raises=LoadError, reason="stplc's CTU/CTD/CTUD have IEC's "
-                   "inputs R and LD (E031 for RESET and LOAD)")
 def test_counters_take_codesys_input_names(tmp_path):
-    # CODESYS Standard library, CTU / CTD / CTUD: inputs RESET and LOAD, PV and CV WORDs.
-    main = run_body(tmp_path, "c : CTU; d : CTD; k : DINT;",
-                    "c(RESET := FALSE, PV := 2); d(LOAD := TRUE, PV := 2); d(LOAD := FALSE);"
-                    f"{pulses('c', 3)}")
-    assert (main.read("c.CV"), main.read("d.CV")) == (3, 2)
+    # CODESYS Standard library, CTU / CTD / CTUD: inputs RESET and LOAD (IEC's R and LD).
+    main = run_body(tmp_path, "c : CTU; d : CTD; u : CTUD; k : DINT; seen : BOOL;",
+                    "c(RESET := TRUE, PV := 2); c(RESET := FALSE);"
+                    "d(LOAD := TRUE, PV := 2); d(LOAD := FALSE);"
+                    "u(LOAD := TRUE, PV := 4); u(LOAD := FALSE, RESET := TRUE); u(RESET := FALSE);"
+                    f"{pulses('c', 3)} seen := c.RESET;")
+    assert (main.read("c.CV"), main.read("d.CV"), main.read("u.CV")) == (3, 2, 0)
+    assert main.read("seen") is False
 
 
 # ------------------------------------------------------------------------ shifts

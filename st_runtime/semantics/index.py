@@ -18,6 +18,7 @@ from ..frontend import ast as A
 from ..source import Span
 from . import types as T
 from .constants import const_int
+from .stdlib import STANDARD_FB_ALIASES
 
 
 @dataclass(eq=False)
@@ -83,6 +84,9 @@ class PouSymbol:
     owner: Optional["PouSymbol"] = None
     standard: bool = False
     test: bool = False
+    # Other names of its variables, upper case → the declared name's key (CODESYS's RESET
+    # and LOAD of the standard counters, stdlib.STANDARD_FB_ALIASES).
+    aliases: dict[str, str] = field(default_factory=dict)
 
     @property
     def params(self) -> list[VarSymbol]:
@@ -95,7 +99,7 @@ class PouSymbol:
         key = name.upper()
         pou: Optional[PouSymbol] = self
         while pou is not None:
-            found = pou.vars.get(key)
+            found = pou.vars.get(pou.aliases.get(key, key))
             if found is not None:
                 return found
             pou = pou.base
@@ -263,7 +267,8 @@ class Indexer:
                     kind = item.kind if isinstance(item, A.PouDecl) else "INTERFACE"
                     self.scope.pous[key] = PouSymbol(
                         kind, item.name, item.span, item, standard=standard,
-                        test=any("attribute 'test'" in p.replace('"', "'") for p in item.pragmas))
+                        test=any("attribute 'test'" in p.replace('"', "'") for p in item.pragmas),
+                        aliases=dict(STANDARD_FB_ALIASES.get(key, {})) if standard else {})
             elif isinstance(item, A.ConfigDecl):
                 self.scope.configurations.append(item)
 

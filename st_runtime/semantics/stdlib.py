@@ -225,3 +225,14 @@ def real_for(t: T.Type) -> T.Type:
     if isinstance(t, (T.IntLiteralType, T.RealLiteralType)):
         return T.REAL
     return t
+
+
+# CODESYS's and TwinCAT's Standard library name the counters' reset and load inputs RESET
+# and LOAD (`ctu(CU := x, RESET := r, PV := 10)`), where IEC 61131-3 names them R and LD:
+# a standard FB takes both names. (By FB: another name of an input → its declared name.)
+_RESET, _LOAD = {"RESET": "R"}, {"LOAD": "LD"}
+STANDARD_FB_ALIASES: dict[str, dict[str, str]] = {
+    **{f"CTU{suffix}": _RESET for suffix in ("", "_DINT", "_UDINT")},
+    **{f"CTD{suffix}": _LOAD for suffix in ("", "_DINT", "_UDINT")},
+    **{f"CTUD{suffix}": {**_RESET, **_LOAD} for suffix in ("", "_DINT", "_UDINT")},
+}
