@@ -169,8 +169,9 @@ def test_bundled_sources_parse(path):
 
 
 def test_lexer_ignores_a_stale_comment_terminal():
-    """lark's grammar cache keeps the terminal as `edit_terminals` left it, under a key
-    that leaves `edit_terminals` out: the comment pattern must come from the lexer."""
+    """The grammar's BLOCK_COMMENT terminal cannot nest (and a terminal edited after
+    loading would not reach a lark grammar cache written before the edit): whatever the
+    terminal holds, the comment pattern comes from the lexer."""
     conf = copy.deepcopy(_parser().lexer_conf)
     for term in conf.terminals:
         if term.name == "BLOCK_COMMENT":

@@ -21,7 +21,7 @@ from typing import Optional
 
 from ..diagnostics import Diagnostic, error
 from ..source import Span
-from .lexer import COMMENT_NESTING, nested_comment_pattern
+from .lexer import COMMENT_PATTERN
 
 # The compiler definitions a build is given: upper-cased name -> value (None without one).
 Defines = Mapping[str, Optional[str]]
@@ -32,7 +32,7 @@ _HINT = re.compile(r"\{\s*(?:IF|ELSIF|ELSE|END_IF|define|undefine)\b", re.IGNORE
 _INTERESTING = re.compile(r"\(\*|//|['\"{]")
 _LINE_END = re.compile(r"[^\n]*")
 _STRINGS = {"'": re.compile(r"'(?:\$.|[^'$\n])*'"), '"': re.compile(r'"(?:\$.|[^"$\n])*"')}
-_COMMENT = re.compile(nested_comment_pattern(COMMENT_NESTING))
+_COMMENT = re.compile(COMMENT_PATTERN)
 _PRAGMA = re.compile(r"\{[^}]*\}")
 _WORD = re.compile(r"\{\s*([A-Za-z_]+)")
 _NOT_NEWLINE = re.compile(r"[^\n]+")

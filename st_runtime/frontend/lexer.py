@@ -45,7 +45,8 @@ def nested_comment_pattern(depth: int) -> str:
     return pattern
 
 
-_COMMENT = nested_comment_pattern(COMMENT_NESTING)
+# The block comment as the lexer and conditional compilation match it.
+COMMENT_PATTERN = nested_comment_pattern(COMMENT_NESTING)
 
 
 class StLexer(Lexer):
@@ -78,11 +79,10 @@ class StLexer(Lexer):
         # to its own, which made a long comment four times slower as the fifth group.
         patterns.sort(key=lambda t: (t.name != "BLOCK_COMMENT", -t.priority))
         punctuation.sort(key=lambda t: -len(t.pattern.value))
-        # BLOCK_COMMENT from this module, not from the terminal: parser.py sets the
-        # terminal's pattern in `edit_terminals`, but lark's grammar cache stores the edited
-        # terminal under a key that leaves `edit_terminals` out, so a cache written by an
-        # older version would bring back its pattern.
-        regexps = [_COMMENT if t.name == "BLOCK_COMMENT" else t.pattern.to_regexp()
+        # BLOCK_COMMENT from this module, not from the grammar's terminal: ST comments nest,
+        # which the terminal's regex cannot say (and an edited terminal would not reach a
+        # lark grammar cache written before the edit: its key leaves the edit out).
+        regexps = [COMMENT_PATTERN if t.name == "BLOCK_COMMENT" else t.pattern.to_regexp()
                    for t in patterns]
         parts = [f"(?P<{t.name}>{r})" for t, r in zip(patterns, regexps)]
         parts += [f"(?P<{t.name}>{re.escape(t.pattern.value)})" for t in punctuation]

@@ -16,7 +16,6 @@ from __future__ import annotations
 from dataclasses import replace
 from functools import lru_cache
 from importlib import resources
-from typing import Any
 
 import lark
 from lark import Token, Transformer
@@ -30,7 +29,7 @@ from .build_declarations import DeclarationBuilder
 from .build_expressions import ExpressionBuilder
 from .build_statements import StatementBuilder
 from .lalr import drive
-from .lexer import COMMENT_NESTING, StLexer, nested_comment_pattern
+from .lexer import StLexer
 from .parse_state import BuildError, Collector, collectors, span_of, token_span
 from .pragmas import message_pragmas
 from .syntax_errors import lexical_diagnostics, syntax_diagnostic
@@ -49,11 +48,6 @@ def _on_bad_comment(tok: Token) -> Token:
 def _on_bad_string(tok: Token) -> Token:
     collectors[-1].lexical_errors.append(("E003", tok))
     return tok
-
-
-def _edit_terminal(term: Any) -> None:
-    if term.name == "BLOCK_COMMENT":
-        term.pattern.value = nested_comment_pattern(COMMENT_NESTING)
 
 
 _ERROR_TERMINALS = r"""
@@ -78,7 +72,6 @@ def _parser() -> lark.Lark:
         lexer=StLexer,
         maybe_placeholders=True,
         transformer=AstBuilder(),
-        edit_terminals=_edit_terminal,
         lexer_callbacks={"PRAGMA": _on_pragma, "UNTERMINATED_COMMENT": _on_bad_comment,
                          "UNTERMINATED_STRING": _on_bad_string},
         cache=True,
