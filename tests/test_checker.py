@@ -425,3 +425,20 @@ END_VAR
 END_PROGRAM
 """
     assert codes(text, errors_only=True) == ["E029"]     # a is 1..4, not 1..9
+
+
+def test_counter_input_names_of_codesys_hold_through_extends():
+    """CODESYS's RESET and LOAD are the counters' R and LD, also for an FB extending one;
+    a name that is neither stays E031."""
+    text = """
+FUNCTION_BLOCK FB_Counter EXTENDS CTUD
+    SUPER^();
+END_FUNCTION_BLOCK
+PROGRAM Main
+VAR c : FB_Counter; d : CTD; END_VAR
+    c(RESET := TRUE, LOAD := FALSE, PV := 2);
+    d(LOAD := TRUE, PV := 3);
+    d(CLEAR := TRUE);
+END_PROGRAM
+"""
+    assert codes(text, errors_only=True) == ["E031"]

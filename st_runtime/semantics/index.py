@@ -94,12 +94,23 @@ class PouSymbol:
         inherited = self.base.params if self.base is not None else []
         return inherited + [v for v in self.vars.values() if v.is_param]
 
-    def var(self, name: str) -> Optional[VarSymbol]:
-        """The variable `name` declared here or in a base FB."""
+    def declared_key(self, name: str) -> str:
+        """The upper-case declared name that `name` stands for: itself, or the variable
+        it is another name of here or in a base FB (a counter's RESET is its R)."""
         key = name.upper()
         pou: Optional[PouSymbol] = self
         while pou is not None:
-            found = pou.vars.get(pou.aliases.get(key, key))
+            if key in pou.aliases:
+                return pou.aliases[key]
+            pou = pou.base
+        return key
+
+    def var(self, name: str) -> Optional[VarSymbol]:
+        """The variable `name` (or another name of it) declared here or in a base FB."""
+        key = self.declared_key(name)
+        pou: Optional[PouSymbol] = self
+        while pou is not None:
+            found = pou.vars.get(key)
             if found is not None:
                 return found
             pou = pou.base

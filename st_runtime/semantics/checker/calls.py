@@ -129,7 +129,7 @@ class CallRules:
             else:
                 seen_formal = True
                 key = a.name.upper()
-                param = by_name.get(pou.aliases.get(key, key)) or EXECUTION_CONTROL.get(key)
+                param = by_name.get(pou.declared_key(key)) or EXECUTION_CONTROL.get(key)
                 if param is None:
                     self.err("E031", a.span, f"{pou.name} has no parameter '{a.name}'",
                              *did_you_mean(a.name, [p.name for p in params]))
