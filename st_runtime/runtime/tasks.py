@@ -13,7 +13,8 @@ from __future__ import annotations
 
 from typing import Any, Callable, Optional, Protocol
 
-from ..compiler.codegen import Generator, Scope, py_name
+from ..compiler.codegen import Code, Generator, Scope, py_name
+from ..compiler.facts import walk
 from ..frontend import ast as A
 from ..frontend import literals as L
 from ..semantics import types as T
@@ -49,7 +50,7 @@ class TaskError(Exception):
         self.message = message
 
 
-def build_tasks(program: "TaskHost") -> list[Task]:
+def build_tasks(program: TaskHost) -> list[Task]:
     """The tasks of the program's configuration(s), each with its scan function."""
     scope = program.checked.scope
     generator = Generator(program.checked)
@@ -120,7 +121,6 @@ def _reachable(scope: Any, name: str) -> set[str]:
             for t in _types_inside(v.type):
                 if isinstance(t, T.PouInstanceType):
                     todo.append(t.pou.name.upper())
-        from ..compiler.facts import walk
         decl = pou.decl
         bodies = (decl.body, tuple(m.body for m in decl.methods), tuple(a.body for a in decl.actions)) \
             if isinstance(decl, A.PouDecl) else ()
@@ -139,7 +139,7 @@ def _types_inside(t: T.Type) -> list[T.Type]:
     return [s]
 
 
-def apply_var_config(program: "TaskHost") -> dict[str, list[Any]]:
+def apply_var_config(program: TaskHost) -> dict[str, list[Any]]:
     """Carry out the VAR_CONFIG entries: `Res.Inst.var AT %QX0.1 : BOOL := TRUE;` gives
     the variable `var` of program instance `Inst` (resource prefix optional, FB members
     reachable with more dots) its address and/or initial value. Returns the bindings by
@@ -217,23 +217,22 @@ def _interval(decl: A.TaskDecl, generator: Generator) -> Optional[int]:
     return value
 
 
-def _trigger(decl: A.TaskDecl, program: "TaskHost", generator: Generator) -> Optional[Callable[[], bool]]:
+def _trigger(decl: A.TaskDecl, program: TaskHost, generator: Generator) -> Optional[Callable[[], bool]]:
     expr = decl.setting("SINGLE")
     if expr is None:
         return None
     return _compile_expression(expr, program, generator)
 
 
-def _compile_expression(expr: A.Expr, program: "TaskHost", generator: Generator) -> Callable[[], Any]:
+def _compile_expression(expr: A.Expr, program: TaskHost, generator: Generator) -> Callable[[], Any]:
     """A Python function computing an ST expression over globals and constants."""
     text = generator.expr(expr, Scope(None)).text
     return eval(f"lambda: {text}", program.namespace)   # noqa: S307 (our own generated code)
 
 
-def _compile_store(target: A.Expr, program: "TaskHost", generator: Generator,
+def _compile_store(target: A.Expr, program: TaskHost, generator: Generator,
                    source_type: T.Type) -> Callable[[Any], None]:
     """A Python function storing a value into an ST variable (a program output connection)."""
-    from ..compiler.codegen import Code
     place = generator.place(target, Scope(None))
     value = generator.coerce(Code("value", 64), source_type, program.checked.type_of(target))
     namespace = program.namespace
@@ -241,7 +240,7 @@ def _compile_store(target: A.Expr, program: "TaskHost", generator: Generator,
     return namespace.pop("store__")
 
 
-def _scan(program: "TaskHost", members: list[A.ProgramConfig], generator: Generator) -> Callable[[], None]:
+def _scan(program: TaskHost, members: list[A.ProgramConfig], generator: Generator) -> Callable[[], None]:
     """The scan of one task: I/O in, each program with its connections, I/O out."""
     programs: list[tuple[Callable[[], None], list[Any]]] = []
     for prog in members:
@@ -263,7 +262,7 @@ def _scan(program: "TaskHost", members: list[A.ProgramConfig], generator: Genera
     return program.io_scan(programs)
 
 
-def _program_step(program: "TaskHost", obj: Any, inputs: list, outputs: list) -> Callable[[], None]:
+def _program_step(program: TaskHost, obj: Any, inputs: list, outputs: list) -> Callable[[], None]:
     body = obj.body__
     if not inputs and not outputs:
         return body
