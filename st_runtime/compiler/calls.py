@@ -83,17 +83,8 @@ class CallsMixin:
         enabled = self._enable(c, pou, scope, indent)
         if enabled is not None:
             self.emit(indent, f"if {enabled}:")
-        outputs = []
-        for i, a in enumerate(c.args):
-            param = self._param_of(c, i)
-            if param is None:
-                continue   # EN, ENO
-            if a.output:
-                if a.value is not None:
-                    outputs.append((a, param))
-                continue
-            if a.value is None:
-                continue
+        inputs, outputs = self._arguments_by_kind(c)
+        for a, param in inputs:
             value_text = self._argument(a.value, param, scope)
             self.emit(indent + bool(enabled), f"{inst}.{py_name(param.name)} = {value_text}")
             for bound, value in self._bounds_arguments(a.value, param, scope).items():
@@ -106,6 +97,18 @@ class CallsMixin:
                 value = Code(f"(not {value.text})", 1)
             self._store(a.value, value, param.type, scope, indent)
         return Code("None")
+
+    def _arguments_by_kind(self, c: A.Call) -> tuple[list[tuple[A.Argument, VarSymbol]],
+                                                      list[tuple[A.Argument, VarSymbol]]]:
+        """The arguments of call `c` with the parameters they bind to, in call order: the
+        inputs given a value, and the `=>` outputs given a target (EN, ENO and an empty
+        `=>` or `:=` are left out)."""
+        inputs, outputs = [], []
+        for i, a in enumerate(c.args):
+            param = self._param_of(c, i)
+            if param is not None and a.value is not None:
+                (outputs if a.output else inputs).append((a, param))
+        return inputs, outputs
 
     def _argument(self, value: A.Expr, param: VarSymbol, scope: Scope) -> str:
         """What an input or in-out parameter of a call is given: a reference for a scalar
@@ -184,17 +187,9 @@ class CallsMixin:
         params = [v for v in pou.vars.values() if v.section in ("VAR_INPUT", "VAR_IN_OUT")]
         extras = returned_extras(pou)
         given: dict[str, str] = {}   # by Python parameter name
-        out_targets: dict[str, A.Argument] = {}
-        for i, a in enumerate(c.args):
-            param = self._param_of(c, i)
-            if param is None:
-                continue   # EN, ENO
-            if a.output:
-                if a.value is not None:
-                    out_targets[param.name.upper()] = a
-                continue
-            if a.value is None:
-                continue
+        inputs, outputs = self._arguments_by_kind(c)
+        out_targets = {param.name.upper(): a for a, param in outputs}
+        for a, param in inputs:
             given[py_name(param.name)] = self._argument(a.value, param, scope)
             given.update(self._bounds_arguments(a.value, param, scope))
         names = [n for p in params for n in (py_name(p.name), *(b for b, _ in hidden_bounds(p)))]
