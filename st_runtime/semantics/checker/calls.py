@@ -148,13 +148,17 @@ class CallRules:
             if p.section == "VAR_IN_OUT" and p.name.upper() not in given:
                 self.err("E033", span, f"the VAR_IN_OUT '{p.name}' of {pou.name} must be given")
 
+    def _wrong_arrow(self, a: A.Argument, message: str, ctx: Context) -> None:
+        """E033 for an argument given with the other arrow; its value is still checked."""
+        self.err("E033", a.span, message)
+        if a.value is not None:
+            self.expr(a.value, ctx)
+
     def _check_arg(self, pou: PouSymbol, param: VarSymbol, a: A.Argument, ctx: Context) -> None:
         if a.output:
             if param.section != "VAR_OUTPUT":
-                self.err("E033", a.span, f"'{param.name}' is an input of {pou.name}; "
-                         "pass it with :=, not =>")
-                if a.value is not None:
-                    self.expr(a.value, ctx)
+                self._wrong_arrow(a, f"'{param.name}' is an input of {pou.name}; pass it "
+                                  "with :=, not =>", ctx)
                 return
             if a.value is None:
                 return
@@ -168,10 +172,8 @@ class CallRules:
                          f"cannot be stored in {an(target)}")
             return
         if param.section == "VAR_OUTPUT" and a.name is not None:
-            self.err("E033", a.span, f"'{param.name}' is an output of {pou.name}; read it "
-                     "with =>, not :=")
-            if a.value is not None:
-                self.expr(a.value, ctx)
+            self._wrong_arrow(a, f"'{param.name}' is an output of {pou.name}; read it with "
+                              "=>, not :=", ctx)
             return
         if a.value is None:
             return
