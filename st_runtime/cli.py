@@ -599,10 +599,11 @@ def _machine(program, project, args):
     from .machine import Machine
     from .trace import TraceRecorder
 
-    coupling = project.coupling(program) if project is not None else None
-    for warning in (coupling.warnings if coupling is not None else ()):
-        print(warning, file=sys.stderr)
-    machine = Machine(program, coupling)
+    couplings = project.couplings(program) if project is not None else []
+    for coupling in couplings:
+        for warning in coupling.warnings:
+            print(warning, file=sys.stderr)
+    machine = Machine(program, couplings)
     if project is not None:
         project.check_columns(machine)
     if args.trace:

@@ -1,44 +1,24 @@
-"""A runnable machine: the PLC program in its tasks, the plant stepped in one of them, the
-interface channels between the plant and the I/O image, and the trace.
+"""A runnable machine: the PLC program in its tasks, its plants each stepped in one of
+them (`plant_runner`), the interface channels between the plants and the I/O image, and
+the trace.
 
-The paper's arrangement (its figure 7b): the plant's equations are integrated in the
-timed interrupt, with the integration step equal to the interrupt period, and the
-control software reads the plant through the I/O image. Here, at the start of each scan
-of the plant task, the plant advances from the previous scan's start to this one with
-its inputs held (the D/A's zero-order hold: the output image only changes when a task
-writes its outputs at the end of its scan), then the A/D channels write the new values
-into the field side of the input image. A task latches that image at the start of its
-own scan, so a task running every N interrupts sees the plant sampled every N·Ts: the
-discrete-time sampler of the paper, aligned with plant steps by construction.
+A task latches the input image at the start of its own scan, so a task running every N
+interrupts sees the plant sampled every N·Ts: the discrete-time sampler of the paper,
+aligned with plant steps by construction. The trace takes its rows at the steps of the
+fastest plant (a slower plant's signals hold their latest step's values in between); a
+machine without a plant takes them at the start of its fastest cyclic task.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import Any, Callable, Optional
+from typing import Any, Callable, Optional, Sequence
 
-from plant.integrators import Integrator
-from plant.model import Plant
-
-from .runtime.faults import PlcFault
+from .plant_runner import PlantCoupling, PlantRunner, plant_fault
 from .runtime.program import Program
-from .source import Span
 from .semantics import types as T
 from .trace import TraceError, TraceRecorder
 
-
-@dataclass
-class PlantCoupling:
-    """The plant, the task that steps it, and its channels to the image."""
-
-    plant: Plant
-    task: str
-    substeps: int = 1
-    inputs: list[Any] = field(default_factory=list)    # A/D, digital in, encoders: plant → %I
-    outputs: list[Any] = field(default_factory=list)   # D/A, digital out: %Q → plant inputs
-    sources: list[Any] = field(default_factory=list)   # generators of plant inputs (S-curve)
-    constant_inputs: dict[str, float] = field(default_factory=dict)
-    warnings: list[str] = field(default_factory=list)   # from the step-size check
+__all__ = ["Machine", "PlantCoupling", "PlantRunner", "SpeedReference", "plant_fault"]
 
 
 class SpeedReference:
@@ -82,48 +62,103 @@ class SpeedReference:
 
 
 class Machine:
-    """A Program with an optional plant coupling and trace, run for a duration."""
+    """A Program with its plants (none, one, or several in their own tasks) and a trace,
+    run for a duration. `coupling` is a PlantCoupling, a list of them, or None."""
 
-    def __init__(self, program: Program, coupling: Optional[PlantCoupling] = None):
+    def __init__(self, program: Program,
+                 coupling: PlantCoupling | Sequence[PlantCoupling] | None = None):
         self.program = program
-        self.coupling = coupling
         self.trace: Optional[TraceRecorder] = None
-        self.integrator: Optional[Integrator] = None
-        self.plant_inputs: dict[str, float] = {}
-        self._values: dict[str, float] = {}
-        self._values_at = -1    # the integrator's step count `_values` was computed at
-        self._last_ns: Optional[int] = None
+        self.runners: list[PlantRunner] = []
         self.sample_period_ns = program.interval_ns
-        if coupling is not None:
-            self._couple(coupling)
+        self._sampled: tuple[PlantRunner, ...] = ()   # the runners of the trace's task
+        self._others: tuple[PlantRunner, ...] = ()    # the slower tasks' runners
+        couplings = [] if coupling is None else \
+            [coupling] if isinstance(coupling, PlantCoupling) else list(coupling)
+        if couplings:
+            self._couple(couplings)
         elif program.timing is not None:
             self._hook_fastest_task()
 
-    # ---------------------------------------------------------------- plant
+    # ---------------------------------------------------------------- plants
 
-    def _couple(self, coupling: PlantCoupling) -> None:
-        scheduler = self.program.task_model()
-        task = next((t for t in scheduler.tasks if t.name.upper() == coupling.task.upper()), None)
-        if task is None or task.interval_ns is None:
-            names = ", ".join(t.name for t in scheduler.tasks if t.interval_ns is not None)
-            raise ValueError(f"the plant task '{coupling.task}' is not a cyclic task of the "
-                             f"configuration (cyclic tasks: {names or 'none'})")
-        dt = task.interval_ns / 1e9
-        self.dt_ns = task.interval_ns
-        self.integrator = Integrator(coupling.plant, dt, coupling.substeps)
-        self.plant_inputs = {name: 0.0 for name in coupling.plant.inputs}
-        self.plant_inputs.update(coupling.constant_inputs)
-        # By position: a scenario's channel fault replaces a channel of the list with a
-        # wrapper of the same signal.
-        self._feeds = [self._signal_reader(channel.signal, channel.value_of)
-                       for channel in coupling.inputs]
-        self._publish(0.0)
-        self._one_step = self._plant_stepper()
-        self.sample_period_ns = task.interval_ns
+    @property
+    def coupling(self) -> Optional[PlantCoupling]:
+        """The first plant's coupling (the only one of a project of one plant), or None."""
+        return self.runners[0].coupling if self.runners else None
+
+    @property
+    def integrator(self) -> Any:
+        """The first plant's integrator, or None without a plant."""
+        return self.runners[0].integrator if self.runners else None
+
+    @property
+    def plant_inputs(self) -> dict[str, float]:
+        """The first plant's held inputs ({} without a plant)."""
+        return self.runners[0].inputs if self.runners else {}
+
+    @property
+    def plant_values(self) -> dict[str, float]:
+        """The first plant's output signals at its present state ({} without a plant)."""
+        return self.runners[0].values if self.runners else {}
+
+    @property
+    def dt_ns(self) -> Optional[int]:
+        """The first plant's step (its task's period), or None without a plant."""
+        return self.runners[0].dt_ns if self.runners else None
+
+    def runner(self, name: str) -> PlantRunner:
+        """The runner of the plant named `name` ("" for the unnamed plant); KeyError."""
+        for runner in self.runners:
+            if runner.name == name:
+                return runner
+        raise KeyError(name)
+
+    def plant_signal(self, qualified: str) -> tuple[PlantRunner, str]:
+        """The runner and the signal a plant signal's name gives: the unnamed plant's
+        `t1`, or `<plant>.<signal>` of a named one. ValueError says what is wrong."""
+        if not self.runners:
+            raise ValueError("the project has no plant")
+        if self.runners[0].name == "":
+            return self.runners[0], qualified
+        name, _, signal = qualified.partition(".")
+        try:
+            runner = self.runner(name)
+        except KeyError:
+            raise ValueError(f"'{qualified}' names no plant (write <plant>.<signal>; "
+                             f"plants: {', '.join(r.name for r in self.runners)})") from None
+        return runner, signal
+
+    def _couple(self, couplings: list[PlantCoupling]) -> None:
+        tasks = self.program.task_model().tasks
+        groups: dict[str, list[PlantRunner]] = {}     # by task, in the couplings' order
+        by_task = {}
+        for coupling in couplings:
+            task = next((t for t in tasks if t.name.upper() == coupling.task.upper()), None)
+            if task is None or task.interval_ns is None:
+                names = ", ".join(t.name for t in tasks if t.interval_ns is not None)
+                raise ValueError(f"the plant task '{coupling.task}' is not a cyclic task of "
+                                 f"the configuration (cyclic tasks: {names or 'none'})")
+            runner = PlantRunner(coupling, self.program.image.field, task.interval_ns)
+            self.runners.append(runner)
+            groups.setdefault(task.name.upper(), []).append(runner)
+            by_task[task.name.upper()] = task
+        fastest = min(groups, key=lambda key: by_task[key].interval_ns)
+        self.sample_period_ns = by_task[fastest].interval_ns
+        for key, runners in groups.items():
+            group = tuple(runners)
+            if key == fastest:
+                self._sampled = group
+            else:
+                self._others += group
+            self._wrap_scan(by_task[key], group)
+
+    def _wrap_scan(self, task: Any, runners: tuple[PlantRunner, ...]) -> None:
+        """Step `runners` at the start of each of `task`'s scans."""
         scan = task.scan
 
         def plant_then_scan() -> None:
-            self.plant_step(task.clock.now_ns)
+            self.plant_step(task.clock.now_ns, runners)
             scan()
 
         task.scan = plant_then_scan
@@ -151,102 +186,45 @@ class Machine:
 
         task.scan = sample_then_scan
 
-    def plant_step(self, now_ns: int) -> None:
-        """Advance the plant to the plant step nearest `now_ns`, the plant task's start
-        (whole task periods, inputs held), then sample it into the input image and the
-        trace, stamped with the step's own time k·Ts (a start the running statement
-        delayed is a few µs late; the plant is not)."""
-        last = self._last_ns
-        if last is None:
-            step_ns = now_ns
-        elif now_ns - last == self.dt_ns:     # the plant task on time: one step
-            self._one_step()
-            step_ns = now_ns
-        else:
-            steps = max(0, round((now_ns - last) / self.dt_ns))
-            for _ in range(steps):
-                self._one_step()
-            step_ns = last + steps * self.dt_ns
-        self._last_ns = step_ns
-        if self.trace is not None:
-            self.trace.sample(step_ns)
-
-    @property
-    def plant_values(self) -> dict[str, float]:
-        """The plant's output signals (`Plant.output`) at the present state, computed
-        when first asked after a step: the channels read states and inputs directly, so
-        a step that nobody reads the derived outputs of does not compute them."""
-        integrator = self.integrator
-        if integrator is not None and self._values_at != integrator.steps:
-            self._values = self.coupling.plant.output(integrator.x, self.plant_inputs)
-            self._values_at = integrator.steps
-        return self._values
-
-    @plant_values.setter
-    def plant_values(self, values: dict[str, float]) -> None:
-        self._values = values
-        self._values_at = self.integrator.steps if self.integrator is not None else -1
-
-    def _signal_reader(self, signal: str, missing: Optional[Callable[[dict], Any]] = None
-                       ) -> Callable[[], Any]:
-        """A function reading plant signal `signal` at each step: a plant input, a state
-        or a derived output (computed then), inputs first. A name the plant lacks reads
-        through `missing(signals)` (a channel's value_of, which says what it misses)."""
-        plant = self.coupling.plant
-        if signal in self.plant_inputs:
-            inputs = self.plant_inputs
-            return lambda: inputs[signal]
-        if signal in plant.states:
-            index = list(plant.states).index(signal)
-            return lambda: self.integrator.x[index]
-        if missing is None or signal in self.plant_values:
-            return lambda: self.plant_values[signal]
-        return lambda: missing({**self.plant_values, **self.plant_inputs})
-
-    def _plant_stepper(self) -> Callable[[], None]:
-        """One plant step: the outputs and sources give the held inputs, the integrator
-        steps, the input channels follow and sample. A function made once with all it
-        touches in locals: it runs at every interrupt."""
-        coupling, field = self.coupling, self.program.image.field
-        outputs, sources, publish = coupling.outputs, coupling.sources, self._publish
-        step, inputs, dt = self.integrator.step, self.plant_inputs, self.dt_ns / 1e9
-
-        def one_step() -> None:
-            for channel in outputs:
-                channel.drive(field, inputs)
-            for source in sources:
-                source.drive(field, dt, inputs)
-            try:      # free unless it raises (Python 3.11's zero-cost exceptions)
-                step(inputs)
-            except Exception as exc:
-                raise plant_fault(self.coupling.plant, self.integrator.t, exc) from None
-            publish(dt)
-
-        return one_step
-
-    def _publish(self, dt: float) -> None:
-        """The input channels follow the plant through a step of `dt` and sample it."""
-        field = self.program.image.field
-        for channel, feed in zip(self.coupling.inputs, self._feeds):
-            channel.plant_step(feed(), dt)
-            channel.sample(field)
+    def plant_step(self, now_ns: int,
+                   runners: Optional[tuple[PlantRunner, ...]] = None) -> None:
+        """Advance the plants of one task (`runners`; by default the fastest task's) to
+        their steps nearest `now_ns`, the task's start, and sample them into the input
+        image. The fastest task's steps also take the slower plants' steps that are due
+        (at a common instant every plant steps before any task's scan, with the outputs
+        held before it) and sample the trace, stamped with the step's own time k·Ts."""
+        if runners is None:
+            runners = self._sampled
+        step_ns = now_ns
+        for runner in runners:
+            step_ns = runner.advance_to(now_ns)
+        if runners is self._sampled:
+            for runner in self._others:
+                runner.catch_up(step_ns)
+            if self.trace is not None:
+                self.trace.sample(step_ns)
 
     # ---------------------------------------------------------------- trace
 
     def columns(self, names: Optional[list[str]] = None) -> list[tuple[str, Callable[[], Any]]]:
-        """Trace columns by name (`plant.t1`, `Regulator.setpoint`, `%IW0` raw, `eng.%IW0` in
-        engineering units); by default the
-        plant's states and inputs, else every elementary variable of every instance."""
+        """Trace columns by name (`plant.t1`, `plant.tank.level` of a named plant,
+        `Regulator.setpoint`, `%IW0` raw, `eng.%IW0` in engineering units); by default
+        the plants' states and inputs, else every elementary variable of every instance."""
         if names is None:
-            if self.coupling is not None:
-                plant = self.coupling.plant
-                names = [f"plant.{s}" for s in (*plant.states, *plant.inputs)]
+            if self.runners:
+                names = [self._column(runner, s) for runner in self.runners
+                         for s in (*runner.plant.states, *runner.plant.inputs)]
             else:
                 names = [f"{inst}.{v.name}" for inst, (pou, _) in self.program.instances.items()
                          for v in pou.vars.values()
                          if v.section not in ("VAR_TEMP", "VAR_EXTERNAL", "VAR_IN_OUT")
                          and _plottable(v.type)]
         return [(name, self._reader(name)) for name in names]
+
+    @staticmethod
+    def _column(runner: PlantRunner, signal: str) -> str:
+        """The trace column of a plant signal: `plant.t1`, `plant.tank.level`."""
+        return f"plant.{runner.name}.{signal}" if runner.name else f"plant.{signal}"
 
     @staticmethod
     def is_program_variable(name: str) -> bool:
@@ -257,9 +235,13 @@ class Machine:
     def signal_unit(self, name: str) -> str:
         """The unit the plant declares for a `plant.<signal>` column (`Plant.units`);
         "" for any other column and for a signal the plant gives no unit."""
-        if self.coupling is None or not name.startswith("plant."):
+        if not self.runners or not name.startswith("plant."):
             return ""
-        return str(self.coupling.plant.units.get(name[len("plant."):], ""))
+        try:
+            runner, signal = self.plant_signal(name[len("plant."):])
+        except ValueError:
+            return ""
+        return str(runner.plant.units.get(signal, ""))
 
     def signal_type(self, name: str) -> T.Type:
         """The ST type of a column's values: a program variable's own, LREAL for plant
@@ -276,18 +258,23 @@ class Machine:
 
     def _reader(self, name: str) -> Callable[[], Any]:
         if name.startswith("plant."):
-            signal = name[len("plant."):]
-            known = set(self.plant_values) | set(self.plant_inputs)
-            if self.coupling is None or signal not in known:
-                raise TraceError(f"trace column '{name}': the plant has no signal '{signal}' "
-                                 f"(signals: {', '.join(sorted(known)) or 'none, no plant'})")
-            return self._signal_reader(signal)
+            known = sorted(self._column(runner, s) for runner in self.runners
+                           for s in runner.signals())
+            try:
+                runner, signal = self.plant_signal(name[len("plant."):])
+            except ValueError:
+                runner, signal = None, ""
+            if runner is None or signal not in runner.signals():
+                raise TraceError(f"trace column '{name}': the plant has no signal "
+                                 f"'{name[len('plant.'):]}' (signals: "
+                                 f"{', '.join(known) or 'none, no plant'})")
+            return runner.signal_reader(signal)
         if name.startswith("eng.%"):
             # A channel's value in engineering units: what an A/D sampled (quantised,
             # noisy, filtered) or what a D/A holds.
             address = name[len("eng."):].upper()
-            channels = (self.coupling.inputs + self.coupling.outputs) if self.coupling else []
-            channel = next((c for c in channels if c.address.upper() == address), None)
+            channel = next((c for c in map(lambda r: r.channel(address), self.runners)
+                            if c is not None), None)
             if channel is None:
                 raise TraceError(f"trace column '{name}': no channel at {address}")
             attribute = "reading" if channel.direction == "in" else "value"
@@ -359,25 +346,6 @@ class Machine:
     def _after_plain_scan(self) -> None:
         if self.trace is not None:
             self.trace.sample(self.program.clock.now_ns - self.program.interval_ns)
-
-
-def plant_fault(plant: Plant, t: float, exc: BaseException) -> PlcFault:
-    """A fault for an exception a plant's own code raised while stepping from time `t`
-    (a Python plant's derivative on a bad value), located at the line of the plant's
-    file that raised it, as a PLC fault ends the run (exit status 2 under `stplc run`)."""
-    import traceback
-    from pathlib import Path
-
-    frames = traceback.extract_tb(exc.__traceback__)
-    where = frames[-1] if frames else None
-    message = (f"the plant {type(plant).__name__} failed in the step from t = {t:g} s: "
-               f"{type(exc).__name__}: {exc}")
-    span = None
-    if where is not None:
-        file = Path(where.filename)
-        shown = file.relative_to(Path.cwd()) if file.is_relative_to(Path.cwd()) else file
-        span = Span(str(shown), where.lineno or 1, 1, where.lineno or 1, 1)
-    return PlcFault(message, span)
 
 
 def _plottable(t: T.Type) -> bool:

@@ -65,7 +65,7 @@ class Project:
     stubs: dict[str, str] = field(default_factory=dict)   # [project] stubs: file -> library
     libraries: list[str] = field(default_factory=list)    # [project] libraries: names
     target: str = "x64"       # [project] target: the memory layout (types.TARGETS)
-    plant: dict[str, Any] = field(default_factory=dict)
+    plants: dict[str, dict[str, Any]] = field(default_factory=dict)   # name -> [plant]
     channels: dict[str, list[dict]] = field(default_factory=dict)
     trace_signals: Optional[list[str]] = None
     trace_period_ns: Optional[int] = None
@@ -111,12 +111,28 @@ class Project:
                 task.watchdog_ns = settings.watchdog_ns
                 task.watchdog_sensitivity = settings.sensitivity
 
+    @property
+    def plant(self) -> dict[str, Any]:
+        """The settings of the unnamed plant (`[plant] model = ...`); {} for a project
+        without one (none, or named plants only)."""
+        return self.plants.get("", {})
+
+    def named_plants(self) -> bool:
+        """Whether the plants are named (`[plant.<name>]`), their signals `<name>.<signal>`."""
+        return "" not in self.plants and bool(self.plants)
+
+    def couplings(self, program: Any) -> list[Any]:
+        """One plant coupling per plant the `[plant]` tables and the channel tables
+        describe, in the project file's order ([] without a plant)."""
+        return _couplings(self, program) if self.plants else []
+
     def coupling(self, program: Any) -> Any:
-        """The plant coupling the `[plant]` table and the channel tables describe (None
-        without a `[plant]`)."""
-        if not self.plant:
-            return None
-        return _coupling(self, program)
+        """The plant coupling of a project of one plant (None without a plant); the list
+        of `couplings` for a project of several."""
+        couplings = self.couplings(program)
+        if len(couplings) > 1:
+            return couplings
+        return couplings[0] if couplings else None
 
 
 def find_project(target: str) -> Optional[Path]:
@@ -189,7 +205,7 @@ def load_project(path: Path) -> Project:
     # A stub folder inside the project is not among its sources (the default: every file).
     stubbed = {Path(f).resolve() for f in result.stubs}
     result.sources = [f for f in result.sources if Path(f).resolve() not in stubbed]
-    result.plant = _plant(path, _table(path, data, "plant"))
+    result.plants = _plants(path, _table(path, data, "plant"))
     for table in CHANNEL_TABLES:
         entries = data.get(table, [])
         if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
@@ -255,82 +271,168 @@ def _duration(path: Path, table: str, key: str, text: Any) -> int:
     return value
 
 
-def _plant(path: Path, table: dict) -> dict[str, Any]:
+def _plants(path: Path, table: dict) -> dict[str, dict[str, Any]]:
+    """The `[plant]` tables: one unnamed plant (`[plant] model = ...`, its own sub-tables
+    such as `[plant.equations]`), or named plants, each a sub-table with its own `model`
+    (`[plant.tank]`, `[plant.axis]`), in the file's order."""
     if not table:
         return {}
-    _only(path, table, "plant", {"model", "params", "parameters", "task", "substeps", "initial",
-                                 "inputs", "equations"})
+    if "model" in table or not all(isinstance(value, dict) for value in table.values()):
+        return {"": _plant(path, table, "plant")}
+    plants = {}
+    for name, settings in table.items():
+        if not name.isidentifier():
+            raise ProjectError(f"{path}: error: [plant.{name}]: a plant's name must be an "
+                               "identifier (letters, digits, _), as its signals are "
+                               f"'{name}.<signal>'")
+        plants[name] = _plant(path, settings, f"plant.{name}")
+    return plants
+
+
+def _plant(path: Path, table: dict, where: str) -> dict[str, Any]:
+    """One plant's settings, checked; `where` names its table (`plant`, `plant.tank`)."""
+    _only(path, table, where, {"model", "params", "parameters", "task", "substeps", "initial",
+                               "inputs", "equations"})
     if not isinstance(table.get("parameters", {}), dict):
-        raise ProjectError(f"{path}: error: [plant] parameters must be a table of "
+        raise ProjectError(f"{path}: error: [{where}] parameters must be a table of "
                            "parameter = value (changes to the params file's set)")
+    if "model" not in table:
+        raise ProjectError(f"{path}: error: [{where}] model must name the plant model "
+                           "(\"winder\", \"equations\", \"file.py:Class\", ...)")
     try:
         check_model(table.get("model"), path.parent)
     except PlantModelError as exc:
-        raise ProjectError(f"{path}: error: {exc}") from None
+        raise ProjectError(f"{path}: error: {_relabel(str(exc), where)}") from None
     if not isinstance(table.get("task"), str):
-        raise ProjectError(f"{path}: error: [plant] task must name the task that steps the plant")
+        raise ProjectError(f"{path}: error: [{where}] task must name the task that steps "
+                           "the plant")
     substeps = table.get("substeps", 1)
     if not (substeps == "auto" or (_whole(substeps) and substeps >= 1)):
-        raise ProjectError(f"{path}: error: [plant] substeps must be a whole number >= 1 or \"auto\"")
+        raise ProjectError(f"{path}: error: [{where}] substeps must be a whole number >= 1 "
+                           "or \"auto\"")
     out = dict(table)
     if "params" in out:
         params = path.parent / str(out["params"])
         if not params.is_file():
-            raise ProjectError(f"{path}: error: [plant] params: no file '{out['params']}' in {path.parent}")
+            raise ProjectError(f"{path}: error: [{where}] params: no file '{out['params']}' "
+                               f"in {path.parent}")
         out["params"] = params
     for key in ("initial", "inputs"):
         values = out.get(key, {})
-        if not isinstance(values, dict) or not all(isinstance(v, (int, float)) for v in values.values()):
-            raise ProjectError(f"{path}: error: [plant] {key} must be a table of numbers")
+        if not isinstance(values, dict) or \
+                not all(isinstance(v, (int, float)) for v in values.values()):
+            raise ProjectError(f"{path}: error: [{where}] {key} must be a table of numbers")
     return out
 
 
-def _coupling(project: Project, program: Any) -> Any:
-    """Build the plant, its integrator settings and the channels; every mistake names the
-    project file and the entry."""
-    from plant.integrators import stability_report
+def _relabel(message: str, where: str) -> str:
+    """A plant model's message, worded after `[plant] ...`, for the table `where` names
+    (`[plant.tank] parameters: ...`)."""
+    return re.sub(r"^\[plant(?=[\].])", f"[{where}", message)
 
-    from .io import (AnalogInput, AnalogOutput, DelayedInput, DelayedOutput, DigitalInput,
-                     DigitalOutput, Encoder)
-    from .machine import PlantCoupling, plant_fault
+
+def _couplings(project: Project, program: Any) -> list[Any]:
+    """Build every plant, its integrator settings and its channels; every mistake names
+    the project file and the entry."""
+    from .plant_runner import PlantCoupling
 
     path = project.path
-    settings = project.plant
+    named = project.named_plants()
+    built = {name: _built_plant(project, name, settings)
+             for name, settings in project.plants.items()}
+    channels = _channels(project, program, {name: b.plant for name, b in built.items()})
+    couplings = []
+    for name, settings in project.plants.items():
+        where = f"plant.{name}" if name else "plant"
+        plant = built[name].plant
+        task = next((t for t in program.task_model().tasks
+                     if t.name.upper() == settings["task"].upper()), None)
+        if task is None or task.interval_ns is None:
+            raise ProjectError(f"{path}: error: [{where}] task '{settings['task']}' is not a "
+                               "cyclic task of the configuration")
+        substeps, warnings = _checked_substeps(project, where, settings, built[name],
+                                               task.interval_ns / 1e9)
+        inputs, outputs = channels[name]
+        coupling = PlantCoupling(plant, settings["task"], substeps, inputs, outputs,
+                                 constant_inputs={k: float(v) for k, v in
+                                                  settings.get("inputs", {}).items()},
+                                 name=name)
+        coupling.warnings = warnings
+        couplings.append(coupling)
+    if project.speed_reference:
+        signal = project.speed_reference.get("signal", "v2ref")
+        name, _, signal = signal.rpartition(".") if named else ("", "", signal)
+        if name not in built:
+            raise ProjectError(f"{path}: error: [speed_reference] signal "
+                               f"'{project.speed_reference.get('signal')}' names no plant "
+                               f"(write <plant>.<input>; plants: {', '.join(built)})")
+        params = built[name].params
+        if params is None or not hasattr(params, "v2_max"):
+            raise ProjectError(f"{path}: error: [speed_reference] drives the winder's v2ref; "
+                               f"the plant {project.plants[name]['model']!r} has no top "
+                               "speed v2_max")
+        coupling = couplings[list(built).index(name)]
+        coupling.sources.append(_speed_reference(project, coupling.plant, params, program,
+                                                 signal))
+    return couplings
+
+
+def _built_plant(project: Project, name: str, settings: dict[str, Any]) -> Any:
+    """A plant built from its settings, its `initial` states and `inputs` checked."""
+    path, where = project.path, f"plant.{name}" if name else "plant"
     try:
         built = plant_factory(settings["model"], path.parent, path)(settings)
     except PlantModelError as exc:
-        raise ProjectError(f"{path}: error: {exc}") from None
-    plant, params = built.plant, built.params
+        raise ProjectError(f"{path}: error: {_relabel(str(exc), where)}") from None
+    plant = built.plant
     x0 = plant.initial_state()
-    for name, value in settings.get("initial", {}).items():
-        if name not in plant.states:
-            raise ProjectError(f"{path}: error: [plant] initial: the plant has no state '{name}' "
-                               f"(states: {', '.join(plant.states)})")
-        x0[plant.states.index(name)] = float(value)
+    for state, value in settings.get("initial", {}).items():
+        if state not in plant.states:
+            raise ProjectError(f"{path}: error: [{where}] initial: the plant has no state "
+                               f"'{state}' (states: {', '.join(plant.states)})")
+        x0[plant.states.index(state)] = float(value)
     plant.initial_state = lambda x0=x0: list(x0)
-    for name in settings.get("inputs", {}):
-        if name not in plant.inputs:
-            raise ProjectError(f"{path}: error: [plant] inputs: the plant has no input '{name}' "
-                               f"(inputs: {', '.join(plant.inputs)})")
-    signals = set(plant.states) | set(plant.inputs) | set(plant.outputs)
+    for signal in settings.get("inputs", {}):
+        if signal not in plant.inputs:
+            raise ProjectError(f"{path}: error: [{where}] inputs: the plant has no input "
+                               f"'{signal}' (inputs: {', '.join(plant.inputs)})")
+    return built
+
+
+def _channels(project: Project, program: Any,
+              plants: dict[str, Any]) -> dict[str, tuple[list[Any], list[Any]]]:
+    """The channel tables' channels, (inputs, outputs) per plant: a channel's `signal` is
+    one of the unnamed plant's, or `<plant>.<signal>` of a named one."""
+    from .io import (AnalogInput, AnalogOutput, DelayedInput, DelayedOutput, DigitalInput,
+                     DigitalOutput, Encoder)
+
+    path = project.path
+    named = project.named_plants()
+    signals = {f"{name}.{s}" if named else s: (name, s) for name, plant in plants.items()
+               for s in (*plant.states, *plant.inputs, *plant.outputs)}
+    known = ", ".join(sorted(signals))
     kinds = {"analog_inputs": AnalogInput, "analog_outputs": AnalogOutput,
-             "digital_inputs": DigitalInput, "digital_outputs": DigitalOutput, "encoders": Encoder}
-    inputs, outputs = [], []
+             "digital_inputs": DigitalInput, "digital_outputs": DigitalOutput,
+             "encoders": Encoder}
+    out: dict[str, tuple[list[Any], list[Any]]] = {name: ([], []) for name in plants}
     used: list[tuple[str, Any, str]] = []     # (entry, channel, signal) so far
     for table, entries in project.channels.items():
         for i, entry in enumerate(entries):
             where = f"[[{table}]] #{i + 1}"
-            signal = entry.get("signal")
-            if signal is None:
+            given = entry.get("signal")
+            if given is None:
                 raise ProjectError(f"{path}: error: {where}: missing key 'signal' (signals: "
-                                   f"{', '.join(sorted(signals))})")
-            if signal not in signals:
-                raise ProjectError(f"{path}: error: {where}: unknown signal '{signal}' (signals: "
-                                   f"{', '.join(sorted(signals))})")
-            if table in ("analog_outputs", "digital_outputs") and signal not in plant.inputs:
-                raise ProjectError(f"{path}: error: {where}: '{signal}' is not a plant input")
+                                   f"{known})")
+            if given not in signals:
+                raise ProjectError(f"{path}: error: {where}: unknown signal '{given}' "
+                                   f"(signals: {known})")
+            name, signal = signals[given]
+            is_output = table in ("analog_outputs", "digital_outputs")
+            if is_output and signal not in plants[name].inputs:
+                raise ProjectError(f"{path}: error: {where}: '{given}' is not a plant input")
             try:
-                arguments = _channel_arguments(entry, kinds[table], extra=("delay",))
+                arguments = _channel_arguments({**entry, "signal": signal}, kinds[table],
+                                               extra=("delay",))
                 delay = entry.get("delay", 0)
                 if not _whole(delay) or delay < 0:
                     raise ValueError(f"delay must be a whole number of plant steps >= 0, "
@@ -339,10 +441,8 @@ def _coupling(project: Project, program: Any) -> Any:
                 program.image.field.read_address(channel.address)
                 if delay:
                     # A communications link: a pure delay of `delay` plant steps.
-                    if table in ("analog_outputs", "digital_outputs"):
-                        channel = DelayedOutput(channel, delay, 0.0)   # nothing sent yet
-                    else:
-                        channel = DelayedInput(channel, delay)
+                    channel = DelayedOutput(channel, delay, 0.0) if is_output \
+                        else DelayedInput(channel, delay)     # (nothing sent yet)
             except (TypeError, ValueError, KeyError) as exc:
                 raise ProjectError(f"{path}: error: {where}: {exc}") from None
             # Two channels on one address, or on overlapping bytes, would overwrite each
@@ -353,18 +453,24 @@ def _coupling(project: Project, program: Any) -> Any:
                     raise ProjectError(f"{path}: error: {where}: {channel.address} overlaps "
                                        f"{other.address} of {other_where}, which already "
                                        f"{verb} '{other_signal}'")
-            used.append((where, channel, signal))
-            (outputs if table in ("analog_outputs", "digital_outputs") else inputs).append(channel)
-    task = next((t for t in program.task_model().tasks if t.name.upper() == settings["task"].upper()), None)
-    if task is None or task.interval_ns is None:
-        raise ProjectError(f"{path}: error: [plant] task '{settings['task']}' is not a cyclic task "
-                           "of the configuration")
-    # The step-size check at start-up: RK4 at the task period against the plant's fastest
-    # mode at its initial state and at the model's operating points (the winder's: top
-    # speed).
+            used.append((where, channel, given))
+            out[name][1 if is_output else 0].append(channel)
+    return out
+
+
+def _checked_substeps(project: Project, where: str, settings: dict[str, Any], built: Any,
+                      dt: float) -> tuple[int, list[str]]:
+    """The step-size check at start-up: RK4 at the task period `dt` against the plant's
+    fastest mode at its initial state and at the model's operating points (the winder's:
+    top speed). The sub-steps to use (`substeps = "auto"`: as many as the check asks),
+    and a warning when the given number is too few."""
+    from plant.integrators import stability_report
+
+    from .plant_runner import plant_fault
+
+    path, plant = project.path, built.plant
     substeps = settings.get("substeps", 1)
     u = {name: 0.0 for name in plant.inputs} | dict(settings.get("inputs", {}))
-    dt = task.interval_ns / 1e9
     points = [(plant.initial_state(), u)]
     for states, point_inputs in built.operating_points:
         # States a point does not give (the winder's radius, with build-down) keep their
@@ -373,44 +479,37 @@ def _coupling(project: Project, program: Any) -> Any:
             at = plant.state_vector({**dict(zip(plant.states, plant.initial_state())),
                                      **states})
         except ValueError as exc:
-            raise ProjectError(f"{path}: error: [plant] model: operating point: {exc}") from None
+            raise ProjectError(f"{path}: error: [{where}] model: operating point: "
+                               f"{exc}") from None
         points.append((at, {**u, **point_inputs}))
     try:
         reports = [stability_report(plant, x, point_u, dt) for x, point_u in points]
     except Exception as exc:     # a project's own derivative failed
         fault = plant_fault(plant, 0.0, exc)
-        raise ProjectError(f"{path}: error: [plant] model: the step-size check at the "
+        raise ProjectError(f"{path}: error: [{where}] model: the step-size check at the "
                            f"initial state and operating points failed: "
                            f"{fault.message.split(': ', 1)[1]}"
                            + (f" ({Path(fault.span.file).name}:{fault.span.line})"
                               if fault.span else "")) from None
     needed = max(r.suggested_substeps for r in reports)
-    warnings = []
     if substeps == "auto":
-        substeps = needed
-    elif substeps < needed:
+        return needed, []
+    if substeps < needed:
         worst = max(reports, key=lambda r: r.lambda_dt)
-        warnings.append(f"{path}: warning: [plant] substeps = {substeps} is too few: {worst}")
-    coupling = PlantCoupling(plant, settings["task"], substeps, inputs, outputs,
-                             constant_inputs={k: float(v) for k, v in settings.get("inputs", {}).items()})
-    coupling.warnings = warnings
-    if project.speed_reference:
-        if params is None or not hasattr(params, "v2_max"):
-            raise ProjectError(f"{path}: error: [speed_reference] drives the winder's v2ref; "
-                               f"the plant {settings['model']!r} has no top speed v2_max")
-        coupling.sources.append(_speed_reference(project, plant, params, program))
-    return coupling
+        return substeps, [f"{path}: warning: [{where}] substeps = {substeps} is too few: "
+                          f"{worst}"]
+    return substeps, []
 
 
-def _speed_reference(project: Project, plant: Any, params: Any, program: Any) -> Any:
-    """The S-curve generator of `[speed_reference]`."""
+def _speed_reference(project: Project, plant: Any, params: Any, program: Any,
+                     signal: str) -> Any:
+    """The S-curve generator of `[speed_reference]`, driving the plant input `signal`."""
     from plant.scurve import SCurve, SCurveLimits
 
     from .machine import SpeedReference
 
     path = project.path
     table = project.speed_reference
-    signal = table.get("signal", "v2ref")
     if signal not in plant.inputs:
         raise ProjectError(f"{path}: error: [speed_reference] signal '{signal}' is not a plant "
                            f"input (inputs: {', '.join(plant.inputs)})")

@@ -231,39 +231,50 @@ class ScenarioBinding:
             return ns if s.long else ns // 1_000_000
         raise self.fail(where, f"{what}: a {s.name} cannot be set from a scenario")
 
+    def _plant_signal(self, qualified: str, where: str, key: str) -> tuple[Any, str]:
+        """The plant runner and the signal a scenario names (`t1`, `tank.level`)."""
+        try:
+            return self.machine.plant_signal(qualified)
+        except ValueError as exc:
+            raise self.fail(where, f"{key}: {exc}") from None
+
     def _plant_setter(self, states: dict[str, float], where: str) -> Callable[[], None]:
-        machine = self.machine
-        if machine.coupling is None:
-            raise self.fail(where, "plant: the project has no plant")
-        names = list(machine.coupling.plant.states)
-        for state in states:
+        by_runner: dict[Any, dict[int, float]] = {}
+        for qualified, value in states.items():
+            runner, state = self._plant_signal(qualified, where, "plant")
+            names = list(runner.plant.states)
             if state not in names:
-                raise self.fail(where, f"plant: the plant has no state '{state}' "
-                                f"(states: {', '.join(names)})")
-        indexed = [(names.index(state), value) for state, value in states.items()]
+                raise self.fail(where, f"plant: the plant{_named(runner)} has no state "
+                                f"'{state}' (states: {', '.join(names)})")
+            by_runner.setdefault(runner, {})[names.index(state)] = value
 
         def apply() -> None:
-            for index, value in indexed:
-                machine.integrator.x[index] = value
-            machine.plant_values = machine.coupling.plant.output(machine.integrator.x,
-                                                                 machine.plant_inputs)
+            for runner, indexed in by_runner.items():
+                runner.set_states(indexed)
 
         return apply
 
     def _parameter_setter(self, changes: dict[str, float], where: str) -> Callable[[], None]:
-        if self.machine.coupling is None:
-            raise self.fail(where, "parameters: the project has no plant")
-        plant = self.machine.coupling.plant
-        tunable = plant.tunable_parameters()
-        for name in changes:
-            if name not in tunable:
-                raise self.fail(where, f"parameters: the plant has no tunable parameter "
-                                f"'{name}' (tunable: {', '.join(tunable) or 'none'})")
-        try:
-            plant.check_parameters(changes)
-        except ValueError as exc:
-            raise self.fail(where, f"parameters: {exc}") from None
-        return lambda: plant.set_parameters(changes)
+        by_plant: dict[Any, dict[str, float]] = {}
+        for qualified, value in changes.items():
+            runner, name = self._plant_signal(qualified, where, "parameters")
+            by_plant.setdefault(runner.plant, {})[name] = value
+        for plant, plant_changes in by_plant.items():
+            tunable = plant.tunable_parameters()
+            for name in plant_changes:
+                if name not in tunable:
+                    raise self.fail(where, f"parameters: the plant has no tunable parameter "
+                                    f"'{name}' (tunable: {', '.join(tunable) or 'none'})")
+            try:
+                plant.check_parameters(plant_changes)
+            except ValueError as exc:
+                raise self.fail(where, f"parameters: {exc}") from None
+
+        def apply() -> None:
+            for plant, plant_changes in by_plant.items():
+                plant.set_parameters(plant_changes)
+
+        return apply
 
     def _channel_fault(self, address: str, faults: dict[str, Any],
                        where: str) -> Callable[[], None]:
@@ -271,17 +282,19 @@ class ScenarioBinding:
         lost output. The channel is rebuilt from its base each time, so a later action
         can change or clear one fault and keep the others."""
         from ..io import AnalogInput, DelayedInput, DelayedOutput, LostOutput
-        coupling = self.machine.coupling
-        if coupling is None:
+        runners = self.machine.runners
+        if not runners:
             raise self.fail(where, "channel: the project has no plant")
         key = address.upper()
-        lists = [(coupling.inputs, DelayedInput), (coupling.outputs, DelayedOutput)]
-        found = [(channels, wrap, i) for channels, wrap in lists
+        found = [(runner, channels, wrap, i) for runner in runners
+                 for channels, wrap in ((runner.coupling.inputs, DelayedInput),
+                                        (runner.coupling.outputs, DelayedOutput))
                  for i, c in enumerate(channels) if c.address.upper() == key]
         if not found:
-            known = ", ".join(c.address for c in coupling.inputs + coupling.outputs)
+            known = ", ".join(c.address for r in runners
+                              for c in r.coupling.inputs + r.coupling.outputs)
             raise self.fail(where, f"channel: no channel at {address} (channels: {known})")
-        channels, delayed, index = found[0]
+        runner, channels, delayed, index = found[0]
         base = channels[index]
         while hasattr(base, "channel"):
             base = base.channel
@@ -289,7 +302,7 @@ class ScenarioBinding:
             raise self.fail(where, f"channel {address}: noise_std is for an analog input")
         if "lost" in faults and base.direction != "out":
             raise self.fail(where, f"channel {address}: lost is for an output channel")
-        step_ns = self.machine.dt_ns
+        step_ns = runner.dt_ns
         if "delay" in faults and faults["delay"] % step_ns:
             raise self.fail(where, f"channel {address}: delay {duration_text(faults['delay'])} is "
                             f"not a whole number of plant steps ({duration_text(step_ns)})")
@@ -370,3 +383,7 @@ class ScenarioBinding:
                 return float(self._convert(var_type, value, f"equals ({signal})", where))
         return float(value)
 
+
+def _named(runner: Any) -> str:
+    """` 'tank'` for a named plant's runner, "" for the unnamed plant's (in messages)."""
+    return f" '{runner.name}'" if runner.name else ""

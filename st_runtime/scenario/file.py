@@ -112,10 +112,23 @@ class Scenario:
 
     def apply_to_project(self, project: Any) -> None:
         """Make `project` build its plant for this trial (call before `project.coupling`):
-        `plant_parameters` are merged over the project's `[plant] parameters`."""
-        if self.plant_parameters:
+        `plant_parameters` are merged over the project's `[plant] parameters`; with named
+        plants, they are tables by plant (`plant_parameters = { tank = { area = 2.0 } }`).
+        ScenarioError for a plant the project lacks."""
+        if not self.plant_parameters:
+            return
+        if not project.named_plants():
             project.plant["parameters"] = {**project.plant.get("parameters", {}),
                                            **self.plant_parameters}
+            return
+        for name, changes in self.plant_parameters.items():
+            if name not in project.plants or not isinstance(changes, dict):
+                raise ScenarioError(
+                    f"{self.path}: error: [scenario] plant_parameters: the project's plants "
+                    f"are named ({', '.join(project.plants)}); give each one's changes as "
+                    f"{{ <plant> = {{ parameter = value }} }}, not {name!r}")
+            settings = project.plants[name]
+            settings["parameters"] = {**settings.get("parameters", {}), **changes}
 
     def signals(self) -> list[str]:
         """Every signal the expectations need (then the extra `record` ones), once each."""
@@ -196,6 +209,17 @@ def load_scenario(path: str | Path) -> Scenario:
                     dict(plant_parameters))
 
 
+def _dotted(table: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """A table of tables flattened to dotted names: { tank = { level = 1 } } → tank.level."""
+    out: dict[str, Any] = {}
+    for key, value in table.items():
+        if isinstance(value, dict) and value:
+            out.update(_dotted(value, f"{prefix}{key}."))
+        else:
+            out[prefix + key] = value
+    return out
+
+
 def _entries(data: dict, key: str, fail: Callable) -> list[dict]:
     entries = data.get(key, [])
     if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
@@ -221,6 +245,10 @@ def _action(index: int, entry: dict, duration: int, fail: Callable) -> Action:
                 raise fail(where, f"{key} must be a non-empty inline table "
                            f"(e.g. {key} = {{ \"%IX8.1\" = true }})")
             setattr(action, key, dict(entry[key]))
+    # A named plant's states and parameters, as TOML's dotted keys write them
+    # (`plant = { tank.level = 0.5 }` is { tank = { level = 0.5 } }): `tank.level`.
+    action.plant = _dotted(action.plant)
+    action.parameters = _dotted(action.parameters)
     for address in action.force:
         _address(address, where, "force", fail)
     for state, value in action.plant.items():

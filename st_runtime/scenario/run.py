@@ -95,7 +95,7 @@ def prepare_scenario(path: str | Path, project_dir: Optional[str | Path] = None,
         program = load(project.sources, timing="virtual", profile=project.cpu,
                        defines=project.defines, strict=project.strict, stubs=project.stubs,
                        libraries=project.libraries, target=project.target)
-        machine = Machine(program, project.coupling(program))
+        machine = Machine(program, project.couplings(program))
     except ProjectError as exc:
         reason = str(exc).partition(": error: [plant] parameters: ")[2]
         if scenario.plant_parameters and reason:
@@ -160,11 +160,11 @@ def _run(scenario: Scenario, binding: ScenarioBinding, sample: int, plant_ns: in
     forced = binding.forced
     plant_step = machine.plant_step
 
-    def forcing_plant_step(now_ns: int) -> None:
+    def forcing_plant_step(now_ns: int, runners: Optional[tuple] = None) -> None:
         # Outputs forced before the plant reads them; inputs after the A/D sampled them.
         for write in forced.values():
             write()
-        plant_step(now_ns)
+        plant_step(now_ns, runners)
         for write in forced.values():
             write()
 
