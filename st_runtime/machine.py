@@ -243,6 +243,19 @@ class Machine:
             return ""
         return str(runner.plant.units.get(signal, ""))
 
+    def signal_range(self, name: str) -> Optional[tuple[Optional[float], Optional[float]]]:
+        """The (min, max) the plant declares for a `plant.<signal>` column
+        (`Plant.ranges`, an FMU's model description), either None where unbounded; None
+        for any other column and for a signal the plant gives no range."""
+        if not self.runners or not name.startswith("plant."):
+            return None
+        try:
+            runner, signal = self.plant_signal(name[len("plant."):])
+        except ValueError:
+            return None
+        bounds = getattr(runner.plant, "ranges", {}).get(signal)
+        return None if bounds is None or bounds == (None, None) else tuple(bounds)
+
     def signal_type(self, name: str) -> T.Type:
         """The ST type of a column's values: a program variable's own, LREAL for plant
         signals and engineering values, the address size's type for raw I/O (check the

@@ -398,7 +398,8 @@ def hmi_entries(machine: Any, names: list[str], units: dict[str, str]
                 ) -> list[tuple[str, str, Callable[[], Any], dict[int, str]]]:
     """(name, unit, reader, enum value names) for each HMI variable or signal of a
     machine: what `Monitor` takes as `hmi`. The unit is the one `units` gives, else the
-    one the plant declares for a plant signal."""
+    one the plant declares for a plant signal, followed by the range the plant declares
+    (`m 0..2`)."""
     from .semantics import types as T
 
     entries = []
@@ -406,7 +407,12 @@ def hmi_entries(machine: Any, names: list[str], units: dict[str, str]
         var_type = T.strip(machine.signal_type(name))
         labels = {value: spelling for spelling, value in var_type.values.values()} \
             if isinstance(var_type, T.EnumType) else {}
-        entries.append((name, units.get(name) or machine.signal_unit(name), read, labels))
+        unit = units.get(name) or machine.signal_unit(name)
+        bounds = machine.signal_range(name)
+        if bounds is not None:
+            low, high = ("" if b is None else f"{b:g}" for b in bounds)
+            unit = f"{unit} {low}..{high}".strip()
+        entries.append((name, unit, read, labels))
     return entries
 
 

@@ -184,3 +184,45 @@ def test_one_unnamed_plant_keeps_its_signal_names():
     assert [name for name, _ in machine.columns()] == ["plant.h", "plant.pump"]
     with pytest.raises(ProjectError):
         load_project(PROJECT / "missing.toml")
+
+
+def test_a_plants_ranges_reach_the_monitor_and_the_opcua_server():
+    """The bounds a plant declares (`Plant.ranges`: an FMU's min and max) shown after
+    the unit in the monitor, and as the EURange property of the OPC UA node."""
+    import asyncio
+    import socket
+
+    from asyncua import Client
+
+    from st_runtime.hmi_link.exchange import Exchange, hmi_variables
+    from st_runtime.hmi_link.opcua import OpcUaServer
+    from st_runtime.monitor import hmi_entries
+
+    project, machine = machine_of()
+    machine.runner("tank").plant.ranges = {"h": (0.0, 2.0), "q_out": (0.0, None)}
+    assert machine.signal_range("plant.tank.h") == (0.0, 2.0)
+    assert machine.signal_range("plant.axis.vel") is None
+    shown = {name: unit for name, unit, _, _ in hmi_entries(machine, project.hmi_variables, {})}
+    assert shown["plant.tank.h"] == "m 0..2" and shown["plant.tank.q_out"] == "m3/s 0.."
+    assert shown["plant.axis.vel"] == "rad/s"
+    exchange = Exchange(hmi_variables(machine, project.hmi_variables, {}, []))
+    exchange.attach(machine.program)
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    server = OpcUaServer(exchange, port=port, name="cell")
+    server.start()
+    try:
+        async def session() -> tuple:
+            async with Client(server.endpoint) as client:
+                level = client.get_node("ns=2;s=plant.tank.h")
+                bounds = await (await level.get_child(["2:EURange"])).read_value()
+                unit = await (await level.get_child(["2:EngineeringUnits"])).read_value()
+                open_ended = await client.get_node("ns=2;s=plant.tank.q_out").get_children()
+                return bounds, unit, len(open_ended)
+
+        bounds, unit, children = asyncio.run(session())
+    finally:
+        server.stop()
+    assert (bounds.Low, bounds.High) == (0.0, 2.0) and unit.DisplayName.Text == "m"
+    assert children == 1          # q_out: its unit only, no EURange for a half-open range

@@ -29,7 +29,8 @@ class WriteRefused(Exception):
 @dataclass
 class Variable:
     """One program variable the HMI can see: its name (`GLOBALS.hmiTension`), ST type,
-    unit, whether the HMI may write it, and how to read and write it."""
+    unit, whether the HMI may write it, how to read and write it, and the (min, max) the
+    plant declares for a plant signal (either None where unbounded)."""
 
     name: str
     type: T.Type
@@ -37,6 +38,7 @@ class Variable:
     writable: bool
     read: Callable[[], Any]
     write: Callable[[Any], None]
+    range: Optional[tuple[Optional[float], Optional[float]]] = None
 
     def check(self, value: Any) -> Any:
         """`value` as the variable takes it; WriteRefused if it cannot."""
@@ -279,7 +281,7 @@ def hmi_variables(machine: Any, names: list[str], units: dict[str, str],
                              "those can be written from the HMI")
         unit = units.get(name) or machine.signal_unit(name)   # else the plant's own
         out.append(Variable(name, machine.signal_type(name), unit, name in writable, read,
-                            write))
+                            write, machine.signal_range(name)))
     return out
 
 

@@ -7,7 +7,9 @@ I/O points in `Objects/<project>/IO` by address (`ns=2;s=%IW0`). `Force(name, va
 IEC types map to OPC UA types: BOOL Boolean, SINT SByte, INT Int16, DINT Int32, LINT
 Int64, USINT/BYTE Byte, UINT/WORD UInt16, UDINT/DWORD UInt32, ULINT/LWORD UInt64, REAL
 Float, LREAL Double, STRING String, enums Int32, TIME/LTIME Int64 (ms). A variable with a
-unit in `[hmi.units]` has an `EngineeringUnits` property (EUInformation).
+unit in `[hmi.units]` (or one its plant declares) has an `EngineeringUnits` property
+(EUInformation), a plant signal with both bounds of a range (an FMU's min and max) an
+`EURange` property (Range).
 
 `Security` configures a user/password check and the Basic256Sha256 policy (the project's
 `[hmi.opcua]` table); by default the server is anonymous and unencrypted, on loopback.
@@ -240,6 +242,10 @@ class OpcUaServer(ThreadedServer):
                     NamespaceUri="http://www.opcfoundation.org/UA/units/un/cefact",
                     UnitId=-1, DisplayName=ua.LocalizedText(variable.unit),
                     Description=ua.LocalizedText(variable.unit)))
+            if variable.range is not None and None not in variable.range:
+                # OPC UA's EURange: the range the value is expected in (a plant's bounds).
+                await node.add_property(index, "EURange", ua.Range(
+                    Low=float(variable.range[0]), High=float(variable.range[1])))
             nodes[node.nodeid] = (variable, node, vtype)
         await self._add_force_methods(root, index, nodes)
         server.iserver.attribute_service = _WriteFilter(
