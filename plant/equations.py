@@ -329,7 +329,9 @@ class EquationModel:
 class EquationPlant(Plant):
     """A plant made by an `EquationModel`: its states, inputs and outputs are the
     model's, its derivative the generated scalar function (the integrator's fast path).
-    `params` maps every parameter name to its present value; all are tunable."""
+    `params` maps every parameter name to its present value; all are tunable.
+    `default_inputs` are the inputs' declared initial values, held until a channel
+    drives them."""
 
     model: EquationModel
 
@@ -342,6 +344,7 @@ class EquationPlant(Plant):
         start.update(model.check_values(initial or {}, model.initial, "state"))
         self._initial = self.state_vector(start)
         self.units = model.units
+        self.default_inputs = dict(model.default_inputs)
         self._bind()
 
     def _bind(self) -> None:

@@ -141,6 +141,8 @@ class Integrator:
         if len(self.x) != len(plant.states):
             raise ValueError(f"state vector has {len(self.x)} values, "
                              f"{type(plant).__name__} has {len(plant.states)} states")
+        # A plant with its own solver (a co-simulation FMU) is advanced, not integrated.
+        self._advance = plant.advance if getattr(plant, "steps_itself", False) else None
         self._scalar_step = scalar_rk4(len(self.x), tuple(plant.inputs))
         # A hybrid plant with a scalar form (`hybrid = True`: the winder's friction brake)
         # keeps the fast step, framed by its begin_step/end_step hooks.
@@ -160,6 +162,13 @@ class Integrator:
         """
         h = self.dt / self.substeps
         plant = self.plant
+        if self._advance is not None:
+            t, x = self.t, self.x
+            for i in range(self.substeps):
+                x = self._advance(t + i * h, h, x, u)
+            self.x = x
+            self.steps += 1
+            return x
         scalar = plant.scalar_rates()
         if scalar is not None:
             rates, coefficients = scalar
@@ -198,11 +207,17 @@ class Integrator:
 
 def jacobian(plant: Plant, x: list[float], u: Mapping[str, float], eps: float = 1e-6,
              t: float = 0.0) -> np.ndarray:
-    """∂f/∂x at state `x`, inputs `u`, by central differences; shape (n_states, n_states).
+    """∂f/∂x at state `x`, inputs `u`: the plant's own (`Plant.jacobian`: analytic, or
+    an FMU's directional derivatives) when it gives one, else by central differences;
+    shape (n_states, n_states).
 
     Each state is perturbed by ±eps·max(1, |x_j|), so states of very different size
     (pressure in Pa next to speed in m/s) are all perturbed relative to their own scale.
     """
+    own = getattr(plant, "jacobian", None)
+    given = own(t, list(x), u) if own is not None else None
+    if given is not None:
+        return np.array(given, dtype=float).reshape(len(x), len(x))
     n = len(x)
     J = np.empty((n, n))
     for j in range(n):

@@ -24,6 +24,14 @@ Conventions, shared by every plant:
   parameters overrides `set_parameters` (and `tunable_parameters`) instead.
 - `operating_points` gives the states and inputs where the RK4 step is checked besides
   the initial state (the fastest point the run will visit).
+- `ranges` maps signal (and parameter) names to their (min, max), either None where the
+  model gives no bound (an FMU's modelDescription does); the HMI may show them.
+- `jacobian` may give ∂f/∂x itself (analytic, or an FMU's directional derivatives) for
+  the step check; the default None lets the integrator take finite differences.
+- A plant that steps itself with its own solver (a co-simulation FMU) sets
+  `steps_itself` and implements `advance`; the integrator then calls it instead of RK4.
+- `close` frees what a plant holds outside Python (an FMU's instance and files); the
+  default does nothing.
 """
 
 from __future__ import annotations
@@ -48,7 +56,9 @@ class Plant(ABC):
     outputs: tuple[str, ...] = ()
     params: Any = None
     units: Mapping[str, str] = MappingProxyType({})
+    ranges: Mapping[str, tuple[Optional[float], Optional[float]]] = MappingProxyType({})
     tunable: tuple[str, ...] = ()
+    steps_itself: bool = False
 
     @abstractmethod
     def initial_state(self) -> list[float]:
@@ -115,6 +125,24 @@ class Plant(ABC):
         fastest mode, besides the initial state; states not named keep their initial
         values, inputs not named their held values. The default: none."""
         return []
+
+    def jacobian(self, t: float, x: list[float], u: Mapping[str, float]
+                 ) -> Optional[Sequence[Sequence[float]]]:
+        """∂f/∂x at (`t`, `x`, `u`), rows and columns in `states` order, if the plant can
+        give it (analytic, or an FMU's directional derivatives); None (the default): the
+        step check estimates it by finite differences."""
+        return None
+
+    def advance(self, t: float, dt: float, x: list[float], u: Mapping[str, float]
+                ) -> list[float]:
+        """For a plant with `steps_itself`: the state at `t + dt` from state `x` at `t`,
+        inputs `u` held, by the plant's own solver (the integrator calls this instead of
+        its RK4 step). Other plants do not implement it."""
+        raise NotImplementedError(f"{type(self).__name__} is stepped by the integrator")
+
+    def close(self) -> None:
+        """Free what the plant holds outside Python (an FMU's instance and its extracted
+        files) when the run ends; safe to call twice. The default does nothing."""
 
     def state_vector(self, values: Mapping[str, float], default: float = 0.0) -> list[float]:
         """A state vector from a mapping of state names; states not named get `default`.

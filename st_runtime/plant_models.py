@@ -5,12 +5,16 @@ settings to a built plant.
     model = "equations"                # [plant.equations] of the project file (plant/equations.py)
     model = "tank.py:Tank"             # a plant.Plant subclass in a Python file of the project
     model = "my_plants.tank:Tank"      # ... or in an installed module
+    model = "drive.fmu"                # an FMU of the project (plant/fmu.py), its co-simulation
+                                       # if it offers one, else its model exchange
+    model = "drive.fmu:me"             # ... its model exchange (":cs": co-simulation)
 
 `plant_factory(model, base)` picks the factory for a model value (a new model form joins
 `plant_factory` and `check_model`); the factory takes the `[plant]` settings and returns a
 `BuiltPlant`. A class a project brings is built as `Class(**parameters)`: the parameter
 file's `name = value` lines (`[plant] params`) with `[plant] parameters` over them, checked
-against the constructor's signature first.
+against the constructor's signature first. An FMU takes `[plant] parameters` (and a
+parameter file's) as values of its parameters, set before its initialization.
 
 Mistakes raise PlantModelError with the reason, worded after the `[plant]` key it concerns
 (`[plant] model ...`, `[plant] parameters: ...`); the project loader puts the project
@@ -53,15 +57,28 @@ class BuiltPlant:
 PlantFactory = Callable[[Mapping[str, Any]], BuiltPlant]
 
 BUILT_IN = ("winder", "equations")
-FORMS = ('"winder"', '"equations"', '"file.py:Class"', '"package.module:Class"')
+FORMS = ('"winder"', '"equations"', '"file.py:Class"', '"package.module:Class"',
+         '"file.fmu"')
+FMU_KINDS = ("cs", "me")
 _MODULE_PATH = re.compile(r"[A-Za-z_]\w*(\.[A-Za-z_]\w*)*")
 
 
 def check_model(model: Any, base: Path) -> None:
     """Check the form of a `[plant] model` value when the project file is read (a name
-    built in, or `file.py:Class` of an existing file, or `package.module:Class`); the
-    module is imported when the plant is built."""
+    built in, or `file.py:Class` of an existing file, or `package.module:Class`, or
+    `file.fmu[:kind]` of an existing file); the module is imported, the FMU read, when
+    the plant is built."""
     if model in BUILT_IN:
+        return
+    fmu = _fmu_model(model)
+    if fmu is not None:
+        where, kind = fmu
+        if kind is not None and kind not in FMU_KINDS:
+            raise PlantModelError(f"[plant] model {model!r}: ':{kind}' is no kind of FMU "
+                                  "(write \"file.fmu:cs\" for co-simulation, "
+                                  "\"file.fmu:me\" for model exchange)")
+        if not (base / where).is_file():
+            raise PlantModelError(f"[plant] model {model!r}: no file '{where}' in {base}")
         return
     if not isinstance(model, str) or ":" not in model:
         raise PlantModelError(f"[plant] model {model!r} is not a plant model "
@@ -88,6 +105,10 @@ def plant_factory(model: str, base: Path, project_file: Path | None = None) -> P
         return winder_plant
     if model == "equations":
         return lambda settings: equations_plant(settings, project_file or base / "stplc.toml")
+    fmu = _fmu_model(model)
+    if fmu is not None:
+        where, kind = fmu
+        return lambda settings: fmu_plant(base / where, where, kind, settings)
     where, _, name = model.rpartition(":")
     cls = _plant_class(model, where, name, base)
     return lambda settings: class_plant(cls, f"{name} ({where})", settings)
@@ -175,6 +196,28 @@ def class_plant(cls: type, label: str, settings: Mapping[str, Any]) -> BuiltPlan
     return BuiltPlant(plant, points)
 
 
+def fmu_plant(path: Path, label: str, kind: str | None,
+              settings: Mapping[str, Any]) -> BuiltPlant:
+    """A plant from the FMU at `path` (`label`: as the project file names it) of the
+    `kind` chosen ("cs", "me"; None: co-simulation if the FMU offers it), its parameters
+    from the parameter file (`params`) with `[plant] parameters` over them."""
+    from plant.fmu import FmuError, FmuParameterError, load_fmu
+
+    if "equations" in settings:
+        raise PlantModelError(f"[plant.equations] is read only with model = \"equations\" "
+                              f"(the model is the FMU {label})")
+    given = dict(read_parameter_file(settings["params"])) if "params" in settings else {}
+    given.update(settings.get("parameters", {}))
+    try:
+        plant = load_fmu(path, kind, given, label=label)
+    except FmuParameterError as exc:
+        raise PlantModelError(f"[plant] parameters: {exc}") from None
+    except FmuError as exc:
+        model = label if kind is None else f"{label}:{kind}"
+        raise PlantModelError(f"[plant] model {model!r}: {exc}") from None
+    return BuiltPlant(plant, list(plant.operating_points()))
+
+
 def read_parameter_file(path: Path) -> dict[str, Any]:
     """A parameter file of top-level `name = value` lines (TOML); PlantModelError with
     the file, line and column of a TOML mistake, or naming a table where a value
@@ -193,6 +236,19 @@ def read_parameter_file(path: Path) -> dict[str, Any]:
             raise PlantModelError(f"[plant] params: {path}: '{name}' is a table; a "
                                   "parameter file holds `name = value` lines")
     return data
+
+
+def _fmu_model(model: Any) -> tuple[str, str | None] | None:
+    """(file, kind or None) for a model value naming an FMU (`drive.fmu`, `drive.fmu:me`),
+    else None."""
+    if not isinstance(model, str):
+        return None
+    if model.lower().endswith(".fmu"):
+        return model, None
+    where, _, kind = model.rpartition(":")
+    if where.lower().endswith(".fmu"):
+        return where, kind
+    return None
 
 
 def _is_file(where: str) -> bool:

@@ -55,7 +55,11 @@ class PlantRunner:
         self.field = field
         self.dt_ns = dt_ns
         self.integrator = Integrator(coupling.plant, dt_ns / 1e9, coupling.substeps)
-        self.inputs: dict[str, float] = {name: 0.0 for name in coupling.plant.inputs}
+        # Inputs start at the plant's own start values (an FMU's, an equations plant's
+        # initial inputs), else 0, until a channel or source drives them.
+        start = getattr(coupling.plant, "default_inputs", {})
+        self.inputs: dict[str, float] = {name: float(start.get(name, 0.0))
+                                         for name in coupling.plant.inputs}
         self.inputs.update(coupling.constant_inputs)
         self._values: dict[str, float] = {}
         self._values_at = -1    # the integrator's step count `_values` was computed at
@@ -172,14 +176,19 @@ class PlantRunner:
 def plant_fault(plant: Plant, t: float, exc: BaseException) -> PlcFault:
     """A fault for an exception a plant's own code raised while stepping from time `t`
     (a Python plant's derivative on a bad value), located at the line of the plant's
-    file that raised it, as a PLC fault ends the run (exit status 2 under `stplc run`)."""
+    file that raised it, as a PLC fault ends the run (exit status 2 under `stplc run`).
+    An exception that names its own file (`path`: an FMU's error) is located there; a
+    plant with a `label` (an FMU's file) is named by it."""
     frames = traceback.extract_tb(exc.__traceback__)
     where = frames[-1] if frames else None
-    message = (f"the plant {type(plant).__name__} failed in the step from t = {t:g} s: "
+    name = getattr(plant, "label", None) or type(plant).__name__
+    message = (f"the plant {name} failed in the step from t = {t:g} s: "
                f"{type(exc).__name__}: {exc}")
+    own_file = getattr(exc, "path", None)
+    file, line = (Path(own_file), 1) if own_file is not None else \
+        (Path(where.filename), where.lineno or 1) if where is not None else (None, 1)
     span = None
-    if where is not None:
-        file = Path(where.filename)
+    if file is not None:
         shown = file.relative_to(Path.cwd()) if file.is_relative_to(Path.cwd()) else file
-        span = Span(str(shown), where.lineno or 1, 1, where.lineno or 1, 1)
+        span = Span(str(shown), line, 1, line, 1)
     return PlcFault(message, span)

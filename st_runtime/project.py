@@ -386,6 +386,12 @@ def _built_plant(project: Project, name: str, settings: dict[str, Any]) -> Any:
         raise ProjectError(f"{path}: error: {_relabel(str(exc), where)}") from None
     plant = built.plant
     x0 = plant.initial_state()
+    if settings.get("initial") and getattr(plant, "steps_itself", False):
+        label = getattr(plant, "label", "model.fmu")
+        raise ProjectError(f"{path}: error: [{where}] initial: {label} steps itself (a "
+                           "co-simulation FMU) and its states, the FMU's outputs, cannot be "
+                           "set; give its start values as parameters, or run it as model "
+                           f"exchange (\"{label}:me\")")
     for state, value in settings.get("initial", {}).items():
         if state not in plant.states:
             raise ProjectError(f"{path}: error: [{where}] initial: the plant has no state "

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from typing import Any, Callable, Optional
 
+from ..runtime.faults import PlcFault
 from ..runtime.image import SIZE_TYPES, parse_address
 from ..semantics import types as T
 from .expectations import read_golden
@@ -242,6 +243,12 @@ class ScenarioBinding:
         by_runner: dict[Any, dict[int, float]] = {}
         for qualified, value in states.items():
             runner, state = self._plant_signal(qualified, where, "plant")
+            if getattr(runner.plant, "steps_itself", False):
+                label = getattr(runner.plant, "label", "model.fmu")
+                raise self.fail(where, f"plant: {qualified}: {label} steps itself (a "
+                                "co-simulation FMU) and its states, the FMU's outputs, "
+                                "cannot be set; run it as model exchange "
+                                f"(\"{label}:me\")")
             names = list(runner.plant.states)
             if state not in names:
                 raise self.fail(where, f"plant: the plant{_named(runner)} has no state "
@@ -272,7 +279,11 @@ class ScenarioBinding:
 
         def apply() -> None:
             for plant, plant_changes in by_plant.items():
-                plant.set_parameters(plant_changes)
+                try:
+                    plant.set_parameters(plant_changes)
+                except Exception as exc:    # refused by the plant itself (an FMU's call)
+                    raise PlcFault(f"{self.scenario.path}: {where}: parameters: "
+                                   f"{exc}") from None
 
         return apply
 
