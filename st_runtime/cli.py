@@ -173,7 +173,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print(f"stplc: error: {exc}", file=sys.stderr)
         return 2
     except MonitorQuit:
-        now = program.task_model().position_ns / 1e9
+        # The time the monitor last showed (the scheduler's own position is set only when
+        # a run ends, and a scenario's run is one run, left by the quit).
+        now = round(watcher.now_ns / 1e9, 2)
         print(f"stplc: stopped by the operator at t = {now:g} s", file=sys.stderr)
         if scenario is not None:
             verdict = (f"scenario '{scenario.name}' ({scenario.path}): stopped at {now:g} s "

@@ -110,6 +110,7 @@ class Snapshot:
     keys: bool = True                 # whether the key help applies (a terminal)
     forced: tuple[str, ...] = ()      # forces in effect (`name = value`), from the HMI link
     log: tuple[str, ...] = ()         # the last lines of the run's log (ADSLOGSTR & co)
+    verdict: Optional[str] = None     # the run's pass/fail line at the end, never cut
 
 
 def task_views(scheduler: Any, now_ns: float) -> tuple[TaskView, ...]:
@@ -234,6 +235,9 @@ def render(snapshot: Snapshot) -> Any:
         parts.append(hmi)
     if snapshot.step:
         parts.append(Text(snapshot.step, overflow="ellipsis", no_wrap=True))
+    if snapshot.verdict:           # wrapped, not cut: its last word is the verdict
+        passed = "): passed" in snapshot.verdict
+        parts.append(Text(snapshot.verdict, style="bold green" if passed else "bold red"))
     if snapshot.forced:
         parts.append(Text("forced: " + ", ".join(snapshot.forced), style="bold yellow",
                           overflow="ellipsis", no_wrap=True))
@@ -437,6 +441,7 @@ class Monitor:
         self.forced = forced
         self.paused = False
         self.step: Optional[str] = None
+        self.verdict: Optional[str] = None
         self.problems: list[str] = []
         self.screen: Optional[_Screen] = None
         self._last_draw = 0.0
@@ -487,18 +492,22 @@ class Monitor:
             return          # called after every sample step: only a clock read until due
         self._handle_keys()
         self.draw()
+        if not self.paused:
+            return
+        began = time.perf_counter_ns()
         while self.paused:
             time.sleep(REFRESH_S / 2)
             self._handle_keys()
             self.draw()
-            self._rate_mark = (time.perf_counter(), now_ns / 1e9)   # no rate across a pause
+        # Resumed: the paced clock goes on where it stopped, without catching up.
+        self.scheduler.hold_pace(time.perf_counter_ns() - began)
+        self._rate_mark = (time.perf_counter(), now_ns / 1e9)   # no rate across a pause
 
     def finish(self, verdict: Optional[str] = None) -> None:
         """The run is over: show the final screen (with `verdict`, e.g. the scenario's
         pass/fail line, and any problems). On a terminal it stays until a key is pressed,
         so a fault can be read."""
-        if verdict:
-            self.step = verdict
+        self.verdict = verdict
         self.draw(force=True)
         if self.screen is not None and self.keys is not None and self.keys.active:
             self.problems.append("the run has ended: press any key")
@@ -528,7 +537,7 @@ class Monitor:
             task_views(self.scheduler, self.scheduler.now()),
             tuple(shown),
             self.step, tuple(self.problems), keys=self.terminal, forced=tuple(self.forced()),
-            log=tuple(self.log))
+            log=tuple(self.log), verdict=self.verdict)
 
     def draw(self, force: bool = False) -> None:
         """Redraw if a refresh is due (or `force`)."""

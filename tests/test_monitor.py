@@ -310,3 +310,41 @@ def test_ctrl_c_under_the_monitor_ends_cleanly(tmp_path):
     assert status == 130, screen[-2000:]
     assert "stplc: interrupted" in screen and "Traceback" not in screen
     assert len(trace.read_text().splitlines()) > 100
+
+
+def _plain(screen: str) -> str:
+    """A terminal's output without its escape sequences."""
+    import re
+
+    return re.sub(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b[()][A-Z0-9]", "", screen)
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="needs a pseudo-terminal")
+def test_a_pause_does_not_catch_up_and_q_reports_the_time_shown(tmp_path):
+    """Paced at 10x, paused 4 s: the run resumes where it stopped (without the fix it
+    caught up 40 s of virtual time at once), and `q` reports the time the monitor
+    showed (it reported 0 s for a scenario's run)."""
+    import re
+
+    status, screen = _run_in_pty(["monitor", "programs/winder", "--speed", "10"],
+                                 [(2.5, b" "), (4.0, b" "), (1.0, b"q")], cols=100)
+    text = _plain(screen)
+    assert status == 1, text[-2000:]          # the scenario stopped: not checked
+    stopped = re.search(r"stopped by the operator at t = ([\d.]+) s", text)
+    assert stopped, text[-2000:]
+    quit_at = float(stopped.group(1))
+    # At most 3.5 s of wall time unpaused (the start-up included) at 10x real time.
+    assert 0.0 < quit_at < 36.0, quit_at
+    assert f"stopped at {quit_at:g} s of its 200 s, not checked" in text
+
+
+@pytest.mark.parametrize("cols", [80, 100])
+@pytest.mark.skipif(sys.platform == "win32", reason="needs a pseudo-terminal")
+def test_the_final_screen_shows_the_whole_verdict(cols):
+    import re
+
+    status, screen = _run_in_pty(["monitor", "programs/winder"], [(12.0, b"x")], cols=cols)
+    text = _plain(screen)
+    assert status == 0, text[-2000:]
+    final = text[:text.rfind("the run has ended")]
+    assert re.search(r"\):\s+passed,\s+200\s+s\s+of\s+virtual\s+time", final), final[-1500:]

@@ -368,6 +368,12 @@ class Scheduler:
             limit = self.observer.next_ns
         self.cpu.due = due if due < limit else limit
 
+    def hold_pace(self, paused_ns: int) -> None:
+        """A paced run was held `paused_ns` of wall time (a monitor's pause inside the
+        run): its time base moves on by as much, so the run resumes at its pace where it
+        stopped instead of catching up the pause."""
+        self.origin_ns += paused_ns
+
     def observe(self, observer: Optional["Observer"]) -> None:
         """Call `observer` at its instants from now on (None: no more): above every task,
         also inside a scan in progress, at its first statement boundary at or after the
