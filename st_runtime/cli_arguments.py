@@ -68,7 +68,7 @@ def build_parser(handlers: Mapping[str, Callable[[argparse.Namespace], int]]
     test.add_argument("--junit", metavar="PATH", help="write a JUnit XML report to PATH")
     test.add_argument("--artifacts", metavar="DIR",
                       help="where traces of failing scenarios are saved (default: "
-                      "stplc-scenarios in the system's temporary directory)")
+                      "stplc-scenarios-<user> in the system's temporary directory)")
     test.add_argument("--update-golden", action="store_true",
                       help="record the golden traces of matches_trace expectations instead of "
                       "comparing with them")

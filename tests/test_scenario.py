@@ -4,8 +4,10 @@ time and the value, and mistakes in a file are reported before anything runs."""
 from __future__ import annotations
 
 import csv
+import os
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from st_runtime.scenario import ScenarioError, load_scenario, run_scenario
@@ -187,10 +189,14 @@ set = { "GLOBALS.hmiRun" = true }
 kind = "no_fault"
 """)
     columns = scenario.prepare_scenario(path, WINDER)[1].columns
-    # GLOBALS' three, plant.t1, Regulator's two, eng.%IW0
+    # GLOBALS' three (and the project's traced hmiEPVoltage), plant.t1, Regulator's two,
+    # eng.%IW0, then the rest of the project's [trace] signals, each once.
     assert [names for _, names in scenario._column_groups(columns)] == [
-        ["GLOBALS.hmiTension", "GLOBALS.hmiMachineState", "GLOBALS.gDriveEnable"], ["plant.t1"],
-        ["Regulator.control.tensionPI.out", "Regulator.aiTensionRaw"], ["eng.%IW0"]]
+        ["GLOBALS.hmiTension", "GLOBALS.hmiMachineState", "GLOBALS.gDriveEnable",
+         "GLOBALS.hmiEPVoltage"], ["plant.t1"],
+        ["Regulator.control.tensionPI.out", "Regulator.aiTensionRaw"], ["eng.%IW0"],
+        ["plant.p"], ["plant.v1"], ["plant.n"], ["plant.v2"], ["plant.v2ref"], ["plant.V"],
+        ["eng.%QW0"], ["%IW0"], ["%QW0"]]
     together = run_scenario(path, project_dir=WINDER)
     monkeypatch.setattr(scenario, "_column_groups",
                         lambda columns: [(read, [name]) for name, read in columns])
@@ -198,7 +204,9 @@ kind = "no_fault"
     assert list(together.samples) == list(alone.samples)
     assert list(together.samples)[:3] == ["GLOBALS.hmiTension", "plant.t1",
                                           "Regulator.control.tensionPI.out"]
-    assert together.samples == alone.samples and together.times == alone.times
+    for name in together.samples:     # (eng.%QW0 is NaN before the first write)
+        np.testing.assert_array_equal(together.samples[name], alone.samples[name])
+    assert together.times == alone.times
     assert set(together.samples["GLOBALS.gDriveEnable"]) == {1.0}   # a BOOL, as a float
 
 
@@ -229,7 +237,10 @@ def test_every_violated_expectation_is_reported_with_its_time_and_value(tmp_path
     assert result.trace_path == tmp_path / "out" / "s.csv"
     with open(result.trace_path, newline="") as f:
         rows = list(csv.reader(f))
-    assert rows[0] == ["time", "plant.V", "eng.%QW0", "GLOBALS.hmiMachineState", "plant.v2"]
+    # The expectations' signals first, then every other column the project traces.
+    assert rows[0] == ["time", "plant.V", "eng.%QW0", "GLOBALS.hmiMachineState", "plant.v2",
+                       "plant.p", "plant.v1", "plant.t1", "plant.n", "plant.v2ref", "eng.%IW0",
+                       "GLOBALS.hmiEPVoltage", "GLOBALS.hmiTension", "%IW0", "%QW0"]
     assert len(rows) == 1 + 501 and float(rows[-1][0]) == 5.0
 
 
@@ -361,3 +372,20 @@ kind = "no_fault"
     assert result.passed, result.failures
     assert result.samples["GLOBALS.ticks"] == [float(k) for k in range(1, 22)]
     assert result.samples["GLOBALS.firstTick"][-1] == 3.0
+
+
+def test_failing_traces_go_to_a_folder_of_the_users_own_by_default(monkeypatch):
+    import getpass
+    import tempfile
+    from pathlib import Path
+
+    from st_runtime.scenario.run import default_artifacts
+
+    monkeypatch.setattr(getpass, "getuser", lambda: "ann lee")
+    assert default_artifacts() == Path(tempfile.gettempdir()) / "stplc-scenarios-ann_lee"
+
+    def no_name():
+        raise KeyError("getpwuid(): uid not found: 1234")
+
+    monkeypatch.setattr(getpass, "getuser", no_name)
+    assert default_artifacts().name == f"stplc-scenarios-{os.getuid()}"

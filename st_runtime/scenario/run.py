@@ -10,7 +10,10 @@ Owns the timeline and the sampling. It must not check values itself (that is
 from __future__ import annotations
 
 import csv
+import getpass
 import math
+import os
+import re
 import tempfile
 import time
 from dataclasses import dataclass, field
@@ -58,7 +61,7 @@ def run_scenario(path: str | Path, project_dir: Optional[str | Path] = None,
 
     The project is `project_dir`, by default `default_project_dir(path)`. On failure the
     recorded signals are written as `<trace_dir>/<trace_name>` (default: a
-    `stplc-scenarios` directory in the system's temporary directory, and the scenario's
+    `stplc-scenarios-<user>` directory in the system's temporary directory, and the scenario's
     stem + `.csv`). Mistakes raise ScenarioError before anything runs; a PLC fault ends
     the run and is reported as a failure."""
     prepared = prepare_scenario(path, project_dir, update_golden)
@@ -112,6 +115,10 @@ def prepare_scenario(path: str | Path, project_dir: Optional[str | Path] = None,
         project.check_columns(machine)
     except ProjectError as exc:
         raise ScenarioError(str(exc)) from None
+    # A failing run's saved trace holds every column the project traces besides the
+    # expectations' signals, so that `stplc plot` draws the whole picture of a failure.
+    traced = project.trace_signals or [name for name, _ in machine.columns()]
+    scenario.record = list(dict.fromkeys([*scenario.record, *traced]))
 
     return bind_scenario(scenario, machine, update_golden)
 
@@ -294,10 +301,20 @@ def _run(scenario: Scenario, binding: ScenarioBinding, sample: int, plant_ns: in
     return result
 
 
+def default_artifacts() -> Path:
+    """Where failing scenarios' traces go without `--artifacts`: a folder of the user's
+    own in the system's temporary directory (`stplc-scenarios-<user>`), so that users of
+    one machine neither share nor overwrite each other's traces."""
+    try:
+        user = getpass.getuser()
+    except (KeyError, OSError):       # no user name (a container's bare uid)
+        user = str(os.getuid()) if hasattr(os, "getuid") else "user"
+    return Path(tempfile.gettempdir()) / f"stplc-scenarios-{re.sub(r'[^A-Za-z0-9_.-]', '_', user)}"
+
+
 def _write_trace(trace_dir: Optional[str | Path], name: str, times: list[float],
                  values: dict[str, list[float]]) -> Optional[Path]:
-    directory = Path(trace_dir) if trace_dir is not None else \
-        Path(tempfile.gettempdir()) / "stplc-scenarios"
+    directory = Path(trace_dir) if trace_dir is not None else default_artifacts()
     target = directory / name
     try:
         directory.mkdir(parents=True, exist_ok=True)
