@@ -530,7 +530,7 @@ def _cmd_explain(args: argparse.Namespace) -> int:
     from .diagnostic_codes import CODES, explain
 
     if args.code.lower() == "all":
-        for doc in CODES.values():
+        for doc in sorted(CODES.values(), key=lambda d: (d.code[:1], int(d.code[1:]))):
             print(f"{doc.code}  {doc.title}")
         return 0
     text = explain(args.code)

@@ -50,7 +50,7 @@ def build_parser(handlers: Mapping[str, Callable[[argparse.Namespace], int]]
                              description="Run a project (or ST files with a CONFIGURATION) "
                              "and watch it live: task scan times, HMI values, virtual time. "
                              "Keys: q quit, space pause, + and - pace.")
-    _add_run_arguments(monitor)
+    _add_run_arguments(monitor, monitor=True)
     monitor.set_defaults(handler=handlers["run"], monitor_command=True)
 
     test = sub.add_parser("test", help="run scenario files and ST unit tests",
@@ -111,8 +111,9 @@ def build_parser(handlers: Mapping[str, Callable[[argparse.Namespace], int]]
 
 
 
-def _add_run_arguments(run: argparse.ArgumentParser) -> None:
-    """The arguments `stplc run` and `stplc monitor` share."""
+def _add_run_arguments(run: argparse.ArgumentParser, monitor: bool = False) -> None:
+    """The arguments of `stplc run`; `stplc monitor` (`monitor`) takes them without the
+    ones it cannot honour (--dump-json, --emit-python) or that it is (--monitor)."""
     run.add_argument("targets", nargs="+", metavar="TARGET", help=".st/.EXP files or directories")
     _add_define_argument(run)
     _add_target_argument(run)
@@ -123,10 +124,12 @@ def _add_run_arguments(run: argparse.ArgumentParser) -> None:
                         help="run this much virtual time (T#1s, 1s, 500ms)")
     run.add_argument("--interval", type=duration, default=10_000_000, metavar="TIME",
                      help="cycle time of the task (default T#10ms)")
-    run.add_argument("--dump-json", action="store_true",
-                     help="print the final state of every instance and the globals as JSON")
-    run.add_argument("--emit-python", action="store_true",
-                     help="print the generated Python module instead of running")
+    if not monitor:
+        run.add_argument("--dump-json", action="store_true",
+                         help="print the final state of every instance and the globals as "
+                         "JSON")
+        run.add_argument("--emit-python", action="store_true",
+                         help="print the generated Python module instead of running")
     run.add_argument("--watchdog", type=duration, default=1_000_000_000, metavar="TIME",
                      help="longest wall-clock time one scan may take (default 1s)")
     run.add_argument("--realtime", action="store_true",
@@ -158,9 +161,11 @@ def _add_run_arguments(run: argparse.ArgumentParser) -> None:
     run.add_argument("--modbus", type=_endpoint, metavar="[HOST:]PORT",
                      help="serve the I/O image over Modbus/TCP (pymodbus), mapped as "
                           "OpenPLC does")
-    run.add_argument("--monitor", action="store_true",
-                     help="show the live scan-time monitor while running (a plain-text "
-                          "summary every few seconds when stdout is not a terminal)")
+    if not monitor:
+        run.add_argument("--monitor", action="store_true",
+                         help="show the live scan-time monitor while running (a plain-text "
+                              "summary every few seconds when stdout is not a terminal)")
+    run.set_defaults(dump_json=False, emit_python=False, monitor=monitor)
 
 def _add_define_argument(command: argparse.ArgumentParser) -> None:
     command.add_argument("-D", "--define", action="append", default=[], type=_define,

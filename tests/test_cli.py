@@ -75,6 +75,18 @@ def test_explain_prints_the_meaning_with_examples(stplc_here):
     assert r.returncode == 2 and "unknown diagnostic code" in r.stderr
     r = stplc_here("explain", "all")
     assert r.returncode == 0 and "E001" in r.stdout and "W002" in r.stdout
+    codes = [line.split()[0] for line in r.stdout.splitlines()]
+    # In code order: by letter, then by number (E002 before E010, E090 before W001).
+    assert codes == sorted(codes, key=lambda c: (c[0], int(c[1:]))) and len(codes) > 40
+    assert codes.index("E090") < codes.index("W001")
+
+
+def test_monitor_offers_only_the_options_it_honours(stplc_here):
+    r = stplc_here("monitor", "--help")
+    assert r.returncode == 0 and "--trace" in r.stdout and "--speed" in r.stdout
+    assert "--dump-json" not in r.stdout and "--emit-python" not in r.stdout
+    r = stplc_here("test", "--help")
+    assert "stplc-scenarios-<user> in the" in " ".join(r.stdout.split())
 
 
 def test_warnings_do_not_fail_the_check(tmp_path, stplc_here):
