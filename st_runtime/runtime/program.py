@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import operator
 import signal
+import sys
 import threading
 import time
 import traceback
@@ -286,6 +287,7 @@ class Program:
                 self._guarded(body)
         finally:
             watchdog.started = None
+        watchdog.check_expired()
         self.cycles += 1
         self.clock.now_ns += self.interval_ns
 
@@ -425,6 +427,8 @@ class Program:
             finally:
                 if outermost:
                     watchdog.started = None
+            if outermost:
+                watchdog.check_expired()
 
         return scan
 
@@ -494,10 +498,13 @@ class Program:
             fault.message = fault.message.replace("{what}", what)
             return
         if fault.span is None:
+            # The innermost generated line an ST statement made (a helper's, such as a
+            # struct's copy, has none: its caller's statement is the place).
+            spans = self.module.line_spans
             for frame, line in reversed(list(traceback.walk_tb(tb))):
-                if frame.f_code.co_filename == GENERATED_FILE:
-                    if 0 < line <= len(self.module.line_spans):
-                        fault.span = self.module.line_spans[line - 1]
+                if frame.f_code.co_filename == GENERATED_FILE and 0 < line <= len(spans) \
+                        and spans[line - 1] is not None:
+                    fault.span = spans[line - 1]
                     break
 
 
@@ -536,11 +543,21 @@ class Watchdog:
     loop faults instead of hanging. A repeating SIGALRM tick (a tenth of the limit)
     checks the running scan's start time; a scan itself only stores that time, so the
     guard costs no system call per scan. SIGALRM exists only in the main thread: in
-    other threads the watchdog is inactive."""
+    other threads the watchdog is inactive.
+
+    The fault is raised only where the tick finds the ST code itself running (a frame of
+    the generated module), so it ends the scan at an ST statement, located there. A tick
+    that finds other code running (a garbage-collector callback, the plant, the trace,
+    a library written in Python) leaves it alone: an exception raised there would be
+    swallowed or break that code. The ST frame below it then faults at its next line,
+    when that code returns to it; a scan that ends first is faulted when it ends."""
 
     def __init__(self, limit_s: Optional[float]):
         self.limit_s = limit_s
         self.started: Optional[float] = None   # monotonic start of the running scan
+        self.expired = False    # a tick found the scan too long outside the ST code
+        self._tracing = False   # a line trace waits for the ST code to fault it
+        self._previous_trace: Any = None
         self.armed = False
         self.depth = 0
 
@@ -556,6 +573,9 @@ class Watchdog:
 
     def __exit__(self, *exc: Any) -> None:
         self.depth -= 1
+        if self.depth == 0:
+            self._stop_tracing()
+            self.expired = False
         if self.armed and self.depth == 0:
             signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGALRM, self.previous)
@@ -563,9 +583,57 @@ class Watchdog:
 
     def _tick(self, signum: int, frame: Any) -> None:
         started = self.started
-        if started is not None and time.monotonic() - started > self.limit_s:
+        if started is None or time.monotonic() - started <= self.limit_s:
+            return
+        if frame is not None and frame.f_code.co_filename == GENERATED_FILE:
             self.started = None
-            raise WatchdogFault(f"watchdog: the scan ran longer than {self.limit_s:g} s")
+            self.expired = False
+            raise self.fault()
+        # Not in the ST code: fault the ST frame below, at its next line, when the code
+        # running now returns to it (a line trace on that one frame; the global trace
+        # function only lets it run, and both end with the fault).
+        self.expired = True
+        below = frame
+        while below is not None and below.f_code.co_filename != GENERATED_FILE:
+            below = below.f_back
+        if below is not None and not self._tracing:
+            self._tracing = True
+            self._previous_trace = sys.gettrace()     # a debugger's or coverage's, kept
+            sys.settrace(self._previous_trace or _no_trace)
+            below.f_trace_lines = True
+            below.f_trace = self._fault_at_line
+
+    def _fault_at_line(self, frame: Any, event: str, arg: Any) -> None:
+        """The line trace of the ST frame a tick found below other code: the fault,
+        raised in the ST code at its next line."""
+        self._stop_tracing()
+        frame.f_trace = None
+        self.started = None
+        self.expired = False
+        raise self.fault()
+
+    def _stop_tracing(self) -> None:
+        if self._tracing:
+            sys.settrace(self._previous_trace)
+            self._tracing = False
+
+    def check_expired(self) -> None:
+        """Raise the fault of a scan that a tick found too long outside the ST code and
+        that ended before a later tick found it in the ST code."""
+        self._stop_tracing()
+        if self.expired:
+            self.expired = False
+            raise self.fault()
+
+    def fault(self) -> WatchdogFault:
+        """The fault of a scan that ran longer than the limit."""
+        return WatchdogFault(f"watchdog: the scan ran longer than {self.limit_s:g} s")
+
+
+def _no_trace(frame: Any, event: str, arg: Any) -> None:
+    """The global trace function while the watchdog waits for an ST frame: no tracing of
+    any other frame."""
+    return None
 
 
 @lru_cache(maxsize=16)
