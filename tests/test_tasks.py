@@ -221,6 +221,38 @@ def test_an_endless_loop_faults_on_its_task_watchdog_in_modelled_time(
     assert outcomes[0] == outcomes[1]
 
 
+HELD_UP = """
+PROGRAM Busy VAR i : DINT; k : DINT; END_VAR
+k := k + 1;
+IF k > 5 THEN
+    WHILE TRUE DO i := i + 1; END_WHILE;
+END_IF;
+END_PROGRAM
+PROGRAM Idle VAR n : DINT; j : DINT; END_VAR
+FOR j := 1 TO 1000 DO n := n + 1; END_FOR;
+END_PROGRAM
+CONFIGURATION C RESOURCE R ON PLC
+    TASK Fast (INTERVAL := T#10ms, PRIORITY := 1);
+    PROGRAM B WITH Fast : Busy;
+    PROGRAM I : Idle;
+END_RESOURCE END_CONFIGURATION
+"""
+
+
+def test_a_watchdog_that_expires_in_a_preempted_scan_names_the_task_holding_it_up(tmp_path):
+    """The endless loop is in the 10 ms task; the main task's scan, preempted by it,
+    reaches its 1 s limit first. The fault is located at the loop and says both: the
+    expired scan (MAIN) and the task whose code runs there (Fast)."""
+    prog = make(tmp_path, HELD_UP, "held.st")
+    with pytest.raises(WatchdogFault) as exc:
+        prog.run_tasks(5_000_000_000)
+    message = exc.value.message
+    assert message.startswith("watchdog: the scan of task MAIN has run longer than 1 s of "
+                              "modelled time and is still running, held up by task Fast, "
+                              "whose scan has run "), message
+    assert exc.value.span.line == 5                      # the loop, in Busy
+
+
 def test_one_scan_longer_than_watchdog_times_sensitivity_faults_in_its_first_cycle(tmp_path):
     """CODESYS detects an endless loop in its first cycle: a 25 ms scan is longer than
     8 ms × 3, and faults at 24 ms (the rule of three long scans in a row alone would let
@@ -260,7 +292,11 @@ def test_a_preempted_scans_watchdog_fires_while_a_higher_task_runs(tmp_path):
     cyc.watchdog_ns = 12_000_000
     with pytest.raises(WatchdogFault) as exc:
         prog.run_tasks(1_000_000_000)
-    assert "watchdog of task Cyc" in exc.value.message and exc.value.span.line == 9
+    # Located at Int's loop, the code running when Cyc's watchdog fired, which names it.
+    assert exc.value.message.startswith("watchdog of task Cyc: the scan has run longer than "
+                                        "its 12.000 ms watchdog and is still running, held "
+                                        "up by task Int, whose scan has run ")
+    assert exc.value.span.line == 5
     assert 12_000_000 < prog.scheduler.cpu.t - cyc.clock.now_ns <= 12_002_000
 
 

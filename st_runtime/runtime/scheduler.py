@@ -256,6 +256,7 @@ class Task:
     _trigger_memory: bool = False
     _too_long_in_a_row: int = 0
     _deadline: float = INFINITY   # while a scan runs (virtual time): when its watchdog fires
+    _scan_start: float = 0       # while a scan runs: when it started
 
     def __post_init__(self) -> None:
         self.clock.task = self        # what the task-information library functions read
@@ -514,6 +515,7 @@ class Scheduler:
         start = cpu.clock() if realtime else cpu.t
         host_start = _perf_counter_ns()
         task.clock.now_ns = start
+        task._scan_start = start
         cpu.running.append(task)
         cpu.nested_ns.append(0)
         outer_limit = self.watchdog_limit
@@ -599,13 +601,20 @@ class Scheduler:
         time × sensitivity and is still running (an endless loop, usually)."""
         expired = [t for t in self.cpu.running if t._deadline <= now]
         task = min(expired, key=lambda t: t._deadline)
+        # The statement the fault stops at is the innermost running task's: when that is
+        # not the expired one, it is what has held the expired scan up.
+        top = self.cpu.running[-1]
+        held = "" if top is task else \
+            (f", held up by task {top.name}, whose scan has run "
+             f"{(now - top._scan_start) / 1e9:.4g} s and is running here")
         if task.watchdog_ns is None:
             raise WatchdogFault(f"watchdog: the scan of task {task.name} has run longer than "
                                 f"{self.default_watchdog_ns / 1e9:g} s of modelled time and is "
-                                "still running (the limit of a task without a watchdog of its "
-                                "own: --watchdog)")     # located at the statement it stopped
+                                f"still running{held} (the limit of a task without a watchdog "
+                                "of its own: --watchdog)")  # located at the statement it stopped
         raise WatchdogFault(f"watchdog of task {task.name}: the scan has run longer than "
-                            f"{_limit_text(task)} and is still running", task.span)
+                            f"{_limit_text(task)} and is still running{held}",
+                            task.span if top is task else None)
 
 
 def _limit_text(task: Task) -> str:
