@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from typing import Optional, Sequence
+from typing import Any, Optional, Sequence
 
 from .cli_arguments import build_parser
 from .cli_arguments import duration as _duration          # noqa: F401 (tests use it)
@@ -88,6 +88,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     status = 0
     scenario = None
     verdict = None          # the default scenario's pass/fail line, printed last
+    ended_by = None         # the fault that ended the run, if one did
     link_stats = None       # what the HMI link cost, if it ran
     if project is not None and project.scenario and args.duration is None and not args.realtime \
             and program.timing is not None:
@@ -144,7 +145,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
                 link_stats = link.stats if link is not None else None   # also after a fault
                 try:
                     if scenario is not None:
-                        status, verdict = _run_default_scenario(scenario, machine, watcher)
+                        status, verdict, ended_by = _run_default_scenario(scenario, machine,
+                                                                          watcher)
                     elif watcher is not None:
                         run_observed(machine, duration, watcher.observe)
                     else:
@@ -168,7 +170,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         return 1
     except PlcFault as fault:
         print(fault.render(), file=sys.stderr)
-        status = 2
+        status, ended_by = 2, fault
     except _HmiLinkError as exc:
         print(f"stplc: error: {exc}", file=sys.stderr)
         return 2
@@ -189,7 +191,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print(_task_table(scheduler, args.realtime), file=sys.stderr)
         if link_stats is not None:
             print(_link_line(link_stats), file=sys.stderr)
-        if args.stats_json and not _write_stats(args.stats_json, scheduler):
+        if args.stats_json and not _write_stats(args.stats_json, scheduler, ended_by):
             status = status or 1      # the run went well, its statistics are lost
     if verdict is not None:
         print(verdict, file=sys.stderr)
@@ -309,18 +311,19 @@ def _watcher(machine, project, args, duration_ns: int, link=None):
     return nullcontext()
 
 
-def _run_default_scenario(scenario, machine, watcher=None) -> tuple[int, str]:
+def _run_default_scenario(scenario, machine, watcher=None) -> tuple[int, str, Any]:
     """`stplc run DIR` of a project that names a scenario: run the loaded scenario on the
     machine (with the run's trace) and print its failures. Returns the exit status (1 if
     it failed, 2 if a run-time fault ended it, which is printed as `stplc run` prints
-    one) and the pass/fail line, which the run prints last, after the task table.
+    one), the pass/fail line, which the run prints last, after the task table, and the
+    fault (or None).
     `watcher` (a monitor or progress bar) observes the run and shows the failures."""
     from .scenario import ScenarioError, bind_scenario, run_bound
 
     try:
         bound = bind_scenario(scenario, machine)
     except ScenarioError as exc:
-        return 1, str(exc)
+        return 1, str(exc), None
     result = run_bound(*bound, observer=watcher.observe if watcher is not None else None)
     for failure in result.failures:
         print(f"  {failure}", file=sys.stderr)
@@ -332,7 +335,7 @@ def _run_default_scenario(scenario, machine, watcher=None) -> tuple[int, str]:
         print(result.fault.render(), file=sys.stderr)
         status = 2
     return status, (f"scenario '{result.name}' ({scenario.path}): {verdict}, "
-                    f"{result.duration_s:g} s of virtual time")
+                    f"{result.duration_s:g} s of virtual time"), result.fault
 
 
 def _task_table(scheduler, realtime: bool) -> str:
@@ -375,13 +378,15 @@ def _cell(value, width: int) -> str:
     return f"{'-':>{width}}" if value is None else f"{value:>{width}.1f}"
 
 
-def _write_stats(path: str, scheduler) -> bool:
-    """Write the task statistics as JSON; False (and a message) if the file cannot be."""
+def _write_stats(path: str, scheduler, fault=None) -> bool:
+    """Write the task statistics as JSON, and the fault that ended the run (null if
+    none did); False (and a message) if the file cannot be written."""
     import json
 
     data = {"tasks": [{"name": t.name, "priority": t.priority, "kind": t.kind,
                        "interval_us": t.interval_ns / 1000 if t.interval_ns else None,
-                       **t.stats.summary()} for t in scheduler.tasks]}
+                       **t.stats.summary()} for t in scheduler.tasks],
+            "fault": fault.context() if fault is not None else None}
     try:
         with open(path, "w", encoding="utf-8") as f:
             json.dump(data, f, indent=2)

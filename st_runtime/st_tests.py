@@ -131,7 +131,7 @@ def run_test(program: Program, test: StTest,
             program.scan_object(obj)
             outcome.cycles += 1
     except PlcFault as fault:
-        outcome.fault = fault.render()
+        outcome.fault = fault.render(context=False)   # the outcome counts its own scans
     outcome.seconds = time.perf_counter() - started
     outcome.finished = log.finished
     outcome.failures = list(log.failures)
@@ -227,7 +227,7 @@ def run_tcunit(program: Program, instances: list[str],
             program.scan_object(*objects)
     except PlcFault as stop:
         run.fail_running(stop)
-        fault = stop.render()
+        fault = stop.render_line()
     seconds = time.perf_counter() - started
     outcomes = []
     for t in run.tests():

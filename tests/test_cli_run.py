@@ -299,3 +299,45 @@ def test_a_fault_while_the_instances_are_made_is_a_located_e091(tmp_path):
         assert f"{path}:5:1: error[E091]: the program's instances cannot be made: division by " \
                "zero" in done.stderr
         assert "Traceback" not in done.stderr
+
+
+NESTED_FAULT = """\
+FUNCTION_BLOCK FB_Inner
+VAR_INPUT d : INT; END_VAR
+VAR_OUTPUT q : INT; END_VAR
+q := 10 / d;
+END_FUNCTION_BLOCK
+FUNCTION_BLOCK FB_Outer
+VAR parts : ARRAY[1..3] OF FB_Inner; k : INT; END_VAR
+k := k + 1;
+parts[1](d := 1);
+parts[2](d := 3 - k);
+END_FUNCTION_BLOCK
+PROGRAM Ctl
+VAR regulator : FB_Outer; END_VAR
+regulator();
+END_PROGRAM
+CONFIGURATION C RESOURCE R ON PLC
+TASK Control (INTERVAL := T#50ms, PRIORITY := 1);
+PROGRAM Control WITH Control : Ctl;
+END_RESOURCE END_CONFIGURATION
+"""
+
+
+def test_a_fault_says_when_and_where_in_the_machine(tmp_path, stplc_here):
+    """The third scan of Control (at 100 ms: scans at 0, 50, 100 ms) divides by 3 - 3,
+    in the second FB of the array parts (declared 1..3) of the instance regulator."""
+    source = tmp_path / "nested.st"
+    source.write_text(NESTED_FAULT)
+    stats = tmp_path / "stats.json"
+    done = stplc_here("run", str(source), "--duration", "1s", "--stats-json", str(stats))
+    assert done.returncode == 2
+    first, context = done.stderr.splitlines()[:2]
+    assert first == f"{source}:4:1: fault: division by zero"
+    assert context == "  = at t = 0.100 s, task Control, scan 3, in Control.regulator.parts[2]"
+    fault = json.loads(stats.read_text())["fault"]
+    assert (fault["task"], fault["scan"], fault["call_path"], fault["line"]) == \
+        ("Control", 3, "Control.regulator.parts[2]", 4)
+    assert 0.1 <= fault["time_s"] < 0.1001 and fault["message"] == "division by zero"
+    done = stplc_here("run", str(source), "--duration", "40ms", "--stats-json", str(stats))
+    assert done.returncode == 0 and json.loads(stats.read_text())["fault"] is None

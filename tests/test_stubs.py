@@ -118,7 +118,11 @@ def test_types_and_constants_of_the_stubs_are_real_and_the_run_goes_until_the_ca
 def test_calling_a_stub_is_a_fault_at_the_call(stplc_here):
     result = stplc_here("run", "tests/stub_project", "--cycles", "5")
     assert result.returncode == 2
-    assert result.stderr.strip() == f"tests/stub_project/main.st:12:25: fault: {STUB_FAULT}"
+    first, context = result.stderr.strip().splitlines()
+    assert first == f"tests/stub_project/main.st:12:25: fault: {STUB_FAULT}"
+    # The third scan (Main calls the logger when nScan = 3), in the logger; plain scans
+    # are 10 ms apart from t = 0.
+    assert context == "  = at t = 0.020 s, scan 3, in Main.fbLogger"
 
 
 def test_the_engine_faults_in_the_third_scan_with_the_outputs_not_produced():

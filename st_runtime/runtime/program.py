@@ -37,6 +37,7 @@ from . import clock as _clock
 from .cost import PROFILES, CostProfile
 from .dump import dump_instance, dump_value
 from .values import to_real
+from .fault_context import call_path
 from .faults import PlcFault, StubFault, WatchdogFault
 from .tcunit import TcUnitRun
 from .image import Binding, ProcessImage, shared_across
@@ -285,6 +286,11 @@ class Program:
         try:
             for body in bodies:
                 self._guarded(body)
+        except PlcFault as fault:        # a run without tasks: its scans, on its clock
+            if fault.scan is None:
+                fault.scan = self.cycles + 1
+                fault.time_s = self.clock.now_ns / 1e9
+            raise
         finally:
             watchdog.started = None
         watchdog.check_expired()
@@ -489,6 +495,8 @@ class Program:
         return fault
 
     def _locate(self, fault: PlcFault, tb: Any) -> None:
+        if fault.call_path is None:
+            fault.call_path = call_path(tb, self)
         if isinstance(fault, StubFault) and fault.span is None:
             self._locate_stub_call(fault, tb)
         site = getattr(fault, "site", None)

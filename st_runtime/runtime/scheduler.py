@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Optional
 
 from . import clock as _clock
-from .faults import WatchdogFault
+from .faults import PlcFault, WatchdogFault
 
 INFINITY = math.inf
 _perf_counter_ns = time.perf_counter_ns
@@ -534,6 +534,12 @@ class Scheduler:
             if not realtime:
                 cpu.t += self.scan_overhead_ns
             task.scan()
+        except PlcFault as fault:
+            if fault.task is None:      # the innermost task it ended (it passes outer ones)
+                fault.task = task.name
+                fault.scan = task.stats.cycles + 1
+                fault.time_s = (cpu.clock() if realtime else cpu.t) / 1e9
+            raise
         finally:
             cpu.running.pop()
             nested = cpu.nested_ns.pop()

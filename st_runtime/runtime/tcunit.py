@@ -139,7 +139,7 @@ class TcUnitRun:
         """A run-time fault stopped the run: the test that was running fails with it."""
         test = self.faulted_test
         if test is not None:
-            test.problems.append(fault.render())
+            test.problems.append(fault.render(context=False))
 
     # ------------------------------------------------------------ TEST & co
 

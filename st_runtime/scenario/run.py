@@ -289,9 +289,9 @@ def _run(scenario: Scenario, binding: ScenarioBinding, sample: int, plant_ns: in
     if fault is not None:
         declared = any(e.kind == "no_fault" for e in scenario.expectations)
         label = "no_fault" if declared else "fault"
-        failures.append(Failure(label, fault_ns / 1e9, fault.render(),
+        failures.append(Failure(label, fault_ns / 1e9, fault.render(context=False),
                                 f"{label}: the run ended at t = {time_text(fault_ns / 1e9)} s with "
-                                f"{fault.render()}"))
+                                f"{fault.render_line()}"))
     result = ScenarioResult(scenario.name, scenario.path, not failures, failures,
                             (times[-1] if times else 0.0), host_s=host_s, times=times,
                             samples=values, fault=fault)
