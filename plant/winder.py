@@ -27,8 +27,9 @@ By default R1 and J1 are operating-point parameters, as in the paper: the parent
 radius and inertia change far more slowly than any time constant of the model, so they
 are entered per trial and held constant during it instead of being extra states. The
 default brake is the paper's motor-like model (torque proportional to pressure whatever
-the direction of motion), which the paper notes is inaccurate near zero speed. Both are
-the paper's own future work and can be switched (see "The paper's future work" below).
+the direction of motion), which the paper notes is inaccurate near zero speed, and the
+default span (10) carries compression too. All can be switched (see "The paper's future
+work" below; docs/winder.md says which model is for what).
 
 Steady state. With constant inputs, every derivative is zero when
     (11)  v2 = v2ref;
@@ -109,16 +110,28 @@ no chatter. The mode is a function of the state alone (v1 == 0.0 means at rest),
 integrator may start from any state. Derivatives called outside an `Integrator` (a
 Jacobian, scipy) use the mode last decided.
 
-Why not the alternatives: tanh(v1/v_eps) in place of sgn(v1) turns the brake into a
-steep viscous damper around zero. It cannot hold a static load, the roll creeps at
-v1 = v_eps·artanh(R1·t1/(K_TB·p)) and past the kinetic capacity it cannot hold at all;
-and a v_eps small enough to make the creep negligible makes the mode stiff,
-|λ| = R1·K_TB·p/(J1·v_eps), which fixed-step RK4 at 10 ms resolves only for v_eps above
-about 1.3 mm/s at the operating point. The Karnopp model (a band |v1| < v_eps treated as
-stuck) does not creep, but v1 stays at whatever value it entered the band with instead
-of zero, and the stages of one RK4 step fall on both sides of the band edge, so the
-derivative switches inside the step. Deciding the mode once per step at the step start
-and setting exact zeros gives neither.
+Why not a smooth sgn (tanh) or the Karnopp band: docs/winder.md, "Hybrid modes".
+
+Slack web, `web_model = "slack"`: (10) is the linearised mass balance of a span holding
+L·(1 − t1/EA) of unstretched web, and it holds in compression too: with the unwind
+stuck and the windup backing off, t1 goes negative and the web pushes both rolls, which
+paper cannot. A slack span carries no tension; the state slack (m), the unstretched web
+in it beyond a taut span's L, grows by what enters less what leaves:
+
+    taut,  slack = 0:   dt1/dt by (10),            d(slack)/dt = 0
+    slack, slack > 0:   dt1/dt = 0 (t1 = 0),  (10s) d(slack)/dt = v1·(1 − t0/EA) − v2
+
+One length q = t1 − slack·EA/L covers both, dq/dt = (10) at the tension max(q, 0):
+continuous in the state, with a kink, not a switch, where the web goes slack or taut.
+So the mode only says which state carries q. `begin_step` takes the span as slack when
+slack > 0.0, else taut, for all four RK4 stages; each stage puts dq/dt into that state
+and gives the rolls `web_tension`, max(q, 0) of the stage's state (t1 in a stage that
+overshot into compression is 0; slack in a stage that overshot into the take-up is its
+tension); `end_step` turns a t1 below zero into slack = −t1·L/EA, t1 = 0.0, and a slack
+below zero into t1 = −slack·EA/L, slack = 0.0. So t1 ≥ 0 at every step end, and while
+t1 stays > 0 the slack web is the elastic one to the last bit. (Switching at step ends
+alone, the stages feeling no tension until the step after the take-up, placed each
+snap a step late: 4.7 kN off a 46 kN snap at 10 ms against 45 N this way.)
 """
 
 from __future__ import annotations
@@ -138,6 +151,9 @@ DEFAULT_PARAMS_PATH = Path(__file__).with_name("winder_params.toml")
 
 BRAKE_MODELS = ("motor", "friction")
 """The unwind brake models: the paper's motor-like torque K_TB·p, or friction."""
+
+WEB_MODELS = ("elastic", "slack")
+"""The web span models: the paper's elastic law (10), or a web that goes slack."""
 
 ROLL_GEOMETRY = ("h", "rho", "width", "R_core")
 """The parameters that `build_down` needs (J_core may be derived from J1)."""
@@ -176,6 +192,7 @@ class WinderParams:
     t0: float = 0.0  # N        tension of the web entering the span (wound-in tension)
     # The paper's future work; the defaults keep its model (see the module docstring).
     brake_model: str = "motor"   # "motor" (paper: K_TB·p) or "friction" (opposes motion)
+    web_model: str = "elastic"   # "elastic" (paper: (10), also in compression) or "slack"
     build_down: bool = False     # R1 a state, J1 = J1(R1); R1, J1 above are the start
     h: float | None = None       # m         web thickness (caliper)
     rho: float | None = None     # kg/m³     paper density in the roll
@@ -199,10 +216,11 @@ class WinderParams:
         self._check_future_work()
 
     def _check_future_work(self) -> None:
-        """Validate the build-down and friction-brake options."""
-        if self.brake_model not in BRAKE_MODELS:
-            raise ValueError(f"winder parameter brake_model must be one of "
-                             f"{', '.join(map(repr, BRAKE_MODELS))}, got {self.brake_model!r}")
+        """Validate the build-down, friction-brake and slack-web options."""
+        for name, models in (("brake_model", BRAKE_MODELS), ("web_model", WEB_MODELS)):
+            if getattr(self, name) not in models:
+                raise ValueError(f"winder parameter {name} must be one of "
+                                 f"{', '.join(map(repr, models))}, got {getattr(self, name)!r}")
         if not isinstance(self.build_down, bool):
             raise ValueError(f"winder parameter build_down must be true or false, "
                              f"got {self.build_down!r}")
@@ -239,8 +257,9 @@ class WinderParams:
 
     @property
     def paper_model(self) -> bool:
-        """True when every option is the paper's: motor brake, constant R1."""
-        return self.brake_model == "motor" and not self.build_down
+        """True when every option is the paper's: motor brake, elastic web, constant R1."""
+        return (self.brake_model == "motor" and self.web_model == "elastic"
+                and not self.build_down)
 
     def paper_inertia(self, R1: float) -> float:
         """(π/2)·ρ·w·(R1⁴ − R_core⁴): the inertia (kg·m²) of the paper wound on the spool."""
@@ -258,7 +277,7 @@ _FIELD_NAMES = tuple(f.name for f in fields(WinderParams))
 PAPER_NUMBERS = _FIELD_NAMES[:_FIELD_NAMES.index("t0") + 1]
 """The numeric parameters of the paper's model, tau_EP … t0, in declaration order."""
 
-FIELD_KINDS = {"brake_model": str, "build_down": bool}
+FIELD_KINDS = {"brake_model": str, "web_model": str, "build_down": bool}
 """The parameters that are not numbers, and their TOML type; every other one is a number."""
 
 
@@ -266,11 +285,12 @@ def params_from_mapping(data: Mapping[str, object], source: str = "winder parame
                         ) -> WinderParams:
     """WinderParams from a flat mapping of symbol → value.
 
-    Every value is a number except brake_model (a string, "motor" or "friction") and
-    build_down (a boolean). Raises ValueError naming the key for an unknown key or a
-    value of the wrong type, and naming every missing key (t0 and the future-work options
-    may be left out; they default to the paper's model). Invalid combinations (build_down
-    without the roll geometry, static_ratio below 1, ...) raise ValueError too.
+    Every value is a number except brake_model ("motor" or "friction"), web_model
+    ("elastic" or "slack") and build_down (a boolean). Raises ValueError naming the key
+    for an unknown key or a value of the wrong type, and naming every missing key (t0 and
+    the future-work options may be left out; they default to the paper's model).
+    Invalid combinations (build_down without the roll geometry, static_ratio below 1,
+    ...) raise ValueError too.
     """
     known = {f.name: f for f in fields(WinderParams)}
     values = {}
@@ -321,6 +341,19 @@ def span_tension_rate(t1, v1, v2, L, EA, t0):
     floats and, element by element, on numpy arrays.
     """
     return v2 / L * (EA - t1) - v1 / L * (EA - t0)
+
+
+def web_tension(t1: float, slack: float, span_slack: bool, compliance: float) -> float:
+    """The tension (N) of a slack web at a stage of an RK4 step: max(q, 0) of the web
+    length's elastic tension q, which is t1 in a step that started taut (slack = 0) and
+    −slack/compliance in one that started slack (t1 = 0); `compliance` is L/EA (m/N).
+
+    Continuous in the state: where the stage has taken the span through zero, the
+    tension is 0 (gone slack) or the take-up's own (taut again), not a switch.
+    """
+    if span_slack:
+        return -slack / compliance if slack < 0.0 else 0.0
+    return t1 if t1 > 0.0 else 0.0
 
 
 def radius_rate(R1: float, v1: float, h: float, R_core: float) -> float:
@@ -405,6 +438,7 @@ class WinderCoefficients:
     b2_over_j2: float      # B2/J2         1/s
     r2sq_over_j2: float    # R2²/J2        m/(N·s²)
     r2ktm_over_j2: float   # R2·K_TM/J2    m/(A·s²)
+    compliance: float      # L/(E·A)       m/N
 
     @classmethod
     def of(cls, prm: WinderParams) -> WinderCoefficients:
@@ -413,7 +447,8 @@ class WinderCoefficients:
                    b1_over_j1=prm.B1 / prm.J1, r1sq_over_j1=prm.R1 ** 2 / prm.J1,
                    r1ktb_over_j1=prm.R1 / prm.J1 * prm.K_TB, L=prm.L, EA=prm.EA, t0=prm.t0,
                    K_I=prm.K_I, K_P=prm.K_P, b2_over_j2=prm.B2 / prm.J2,
-                   r2sq_over_j2=prm.R2 ** 2 / prm.J2, r2ktm_over_j2=prm.R2 / prm.J2 * prm.K_TM)
+                   r2sq_over_j2=prm.R2 ** 2 / prm.J2, r2ktm_over_j2=prm.R2 / prm.J2 * prm.K_TM,
+                   compliance=prm.L / prm.EA)
 
     @classmethod
     def stacked(cls, sets: Sequence[WinderParams]) -> WinderCoefficients:
@@ -431,9 +466,11 @@ def winder_rates(c: WinderCoefficients, p, v1, t1, n, v2, V, v2ref):
     """
     error = v2ref - v2
     motor_command = c.K_P * error + n
+    # Speed: (10) written out as span_tension_rate computes it, operation for operation,
+    # which saves a call in each of the four RK4 stages.
     return (c.kep_over_tau * V - c.inv_tau * p,                                   # (8)
             -c.b1_over_j1 * v1 + c.r1sq_over_j1 * t1 - c.r1ktb_over_j1 * p,       # (9)
-            span_tension_rate(t1, v1, v2, c.L, c.EA, c.t0),                       # (10)
+            v2 / c.L * (c.EA - t1) - v1 / c.L * (c.EA - c.t0),                    # (10)
             c.K_I * error,                                                        # (11)
             -c.b2_over_j2 * v2 - c.r2sq_over_j2 * t1 + c.r2ktm_over_j2 * motor_command)  # (12)
 
@@ -449,7 +486,9 @@ class Winder(Plant):
     attributes below. `params.build_down` adds the state R1 (its initial value defaults
     to params.R1) and the output J1; `params.brake_model == "friction"` makes the plant
     hybrid (stick/slip decided in `begin_step`) and adds the output brake_slip (+1, −1
-    slipping forward/backward, 0 stuck). See the module docstring for the equations.
+    slipping forward/backward, 0 stuck); `params.web_model == "slack"` makes it hybrid
+    too (taut or slack decided in `begin_step`) and adds the last state, slack (m). See
+    the module docstring for the equations.
     """
 
     states = ("p", "v1", "t1", "n", "v2")
@@ -462,14 +501,18 @@ class Winder(Plant):
         self._scalar = None    # see scalar_rates
         self.friction = params.brake_model == "friction"
         self.build_down = params.build_down
+        self.slack_web = params.web_model == "slack"
         # The integrator frames the scalar fast step (see scalar_rates) with begin_step
-        # and end_step: the friction brake's stick/slip decision and its stop at zero.
-        self.hybrid = self.friction
+        # and end_step: the friction brake's stick/slip decision and its stop at zero, the
+        # span's taut/slack decision and its switch when t1 or the slack reaches zero.
+        self.hybrid = self.friction or self.slack_web
         extra_outputs = ()
         if self.build_down:
             self.states = Winder.states + ("R1",)
             extra_outputs += ("J1",)
             initial = {"R1": params.R1, **(initial or {})}
+        if self.slack_web:
+            self.states = self.states + ("slack",)
         if self.friction:
             extra_outputs += ("brake_slip",)
         if not params.paper_model:
@@ -481,16 +524,22 @@ class Winder(Plant):
         # The friction brake's mode for the present step (see `friction_slip`); always
         # 0.0 with the motor model.
         self.slip = self._slip_of(self._initial)
+        self.span_slack = False     # the span's mode for the present step: slack or taut
+        if self.slack_web:
+            t1, slack = self._initial[2], self._initial[-1]
+            if t1 < 0.0 or slack < 0.0 or (t1 > 0.0 and slack > 0.0):
+                raise ValueError(f"a slack web starts taut (t1 >= 0, slack = 0) or slack "
+                                 f"(t1 = 0, slack > 0), not t1 = {t1} N, slack = {slack} m")
+            self.span_slack = slack > 0.0
 
     def initial_state(self) -> list[float]:
         """The state at time zero, ordered as `states`."""
         return list(self._initial)
 
     def tunable_parameters(self) -> tuple[str, ...]:
-        """Every numeric parameter; not brake_model and build_down, which choose the
-        model's states and equations when it is built."""
-        return tuple(f.name for f in fields(self.params)
-                     if f.name not in ("brake_model", "build_down"))
+        """Every numeric parameter; not brake_model, web_model and build_down, which
+        choose the model's states and equations when it is built."""
+        return tuple(f.name for f in fields(self.params) if f.name not in FIELD_KINDS)
 
     def check_parameters(self, changes: Mapping[str, float]) -> None:
         """Unknown names and values the parameter set refuses raise ValueError."""
@@ -506,32 +555,49 @@ class Winder(Plant):
         return replace(self.params, **{k: float(v) for k, v in changes.items()})
 
     def scalar_rates(self):
-        """`winder_rates` with the present coefficients for the paper's model, or
-        `_friction_rates` for the friction brake with a constant R1 (a hybrid plant: the
-        integrator calls begin_step and end_step around each step); None with build-down,
-        which adds a state."""
+        """`winder_rates` with the present coefficients for the paper's model,
+        `_friction_rates` for the friction brake, `_slack_web_rates` for the slack web
+        (hybrid plants: the integrator calls begin_step and end_step around each step);
+        None with build-down, which takes the general path."""
         # The pair made when the coefficients change, not at every integrator step; the
         # options that decide the model are fixed when the plant is built.
         if self.build_down:
             return None
         if self._scalar is None or self._scalar[1] is not self.coefficients:
-            rates = self._friction_rates if self.friction else winder_rates
+            rates = (self._slack_web_rates if self.slack_web else
+                     self._friction_rates if self.friction else winder_rates)
             self._scalar = (rates, self.coefficients)
         return self._scalar
+
+    def _slack_web_rates(self, c: WinderCoefficients, p, v1, t1, n, v2, slack, V, v2ref):
+        """The brake model's rates at the slack web's tension, with the span's length in
+        the state `begin_step` chose: the same numbers, bit for bit, as
+        `_future_derivatives` without build-down."""
+        span_slack = self.span_slack
+        tension = web_tension(t1, slack, span_slack, c.compliance)
+        rates = winder_rates(c, p, v1, tension, n, v2, V, v2ref)
+        if (self.slip != 1.0 or p < 0.0) and self.friction:     # not slipping forward
+            rates = (rates[0], self._friction_v1_rate(c, v1, tension, p), *rates[2:])
+        if span_slack:                                 # (10s): t1 stays 0, slack moves
+            return (rates[0], rates[1], 0.0, rates[3], rates[4], -c.compliance * rates[2])
+        return rates + (0.0,)                          # (10), slack stays 0
 
     def _friction_rates(self, c: WinderCoefficients, p, v1, t1, n, v2, V, v2ref):
         """`winder_rates` with the friction brake in the mode `begin_step` fixed: the
         same numbers, bit for bit, as `_future_derivatives` without build-down."""
         rates = winder_rates(c, p, v1, t1, n, v2, V, v2ref)
-        slip = self.slip
-        if slip == 1.0 and p >= 0.0:
+        if self.slip == 1.0 and p >= 0.0:
             return rates          # slipping forward: the paper's torque K_TB·p exactly
+        return (rates[0], self._friction_v1_rate(c, v1, t1, p), rates[2], rates[3], rates[4])
+
+    def _friction_v1_rate(self, c: WinderCoefficients, v1, t1, p):
+        """dv1/dt by (9) with the friction brake in the present mode, for every mode but
+        slipping forward at p >= 0 (where it is winder_rates' own)."""
+        slip = self.slip
         if slip:
-            dv1 = (-c.b1_over_j1 * v1 + c.r1sq_over_j1 * t1                           # (9)
-                   - c.r1ktb_over_j1 * (slip * max(p, 0.0)))
-        else:
-            dv1 = 0.0                                                # stuck: v1 stays 0
-        return (rates[0], dv1, rates[2], rates[3], rates[4])
+            return (-c.b1_over_j1 * v1 + c.r1sq_over_j1 * t1                          # (9)
+                    - c.r1ktb_over_j1 * (slip * max(p, 0.0)))
+        return 0.0                                                   # stuck: v1 stays 0
 
     def derivatives(self, t: float, x: list[float], u: Mapping[str, float]) -> list[float]:
         """dx/dt of equations (8)-(12); `u` holds V (V) and v2ref (m/s)."""
@@ -541,7 +607,7 @@ class Winder(Plant):
     def output(self, x: list[float], u: Mapping[str, float]) -> dict[str, float]:
         """The states plus brake torque (N·m), windup motor command (A) and torque (N·m),
         and the roll angular speeds w1, w2 (rad/s); with build-down also J1 (kg·m²), with
-        the friction brake also brake_slip.
+        the friction brake also brake_slip (the slack web's slack is a state).
 
         The brake torque is positive when it retards forward motion; a stuck friction
         brake reports the torque it holds, R1·t1.
@@ -554,6 +620,8 @@ class Winder(Plant):
         out = {"p": p, "v1": v1, "t1": t1, "n": n, "v2": v2}
         if self.build_down:
             out["R1"] = R1
+        if self.slack_web:
+            out["slack"] = x[-1]
         if self.friction:
             slip = self._slip_of(x)
             brake_torque = slip * prm.K_TB * max(p, 0.0) if slip else R1 * t1
@@ -574,35 +642,51 @@ class Winder(Plant):
         return friction_slip(x[1], x[2], x[0], R1, prm.K_TB, prm.static_ratio)
 
     def begin_step(self, t: float, x: list[float], u: Mapping[str, float]) -> list[float]:
-        """Fix the friction brake's stick/slip mode for the step starting at `x`."""
+        """Fix the friction brake's stick/slip mode and the span's taut/slack mode for
+        the step starting at `x`."""
         if self.friction:
             # Speed: a roll turning forward (nearly every step) slips forward without the
             # call; `_slip_of` decides the rest.
             self.slip = 1.0 if x[1] > 0.0 else self._slip_of(x)
+        if self.slack_web:
+            self.span_slack = x[-1] > 0.0
         return x
 
     def end_step(self, t: float, x: list[float], u: Mapping[str, float]) -> list[float]:
-        """Stop the unwind at exactly zero speed if it slipped through zero in the step.
+        """Stop the unwind at exactly zero speed if it slipped through zero in the step;
+        move the span's length q to the other state if t1 or the slack passed zero.
 
         The friction torque reverses with the motion, so it cannot carry the roll past
-        zero: the roll stopped inside the step. The next `begin_step` decides whether it
-        stays stuck or breaks away.
+        zero: the roll stopped inside the step. A t1 below zero is −t1·L/EA of slack, a
+        slack below zero −slack·EA/L of tension (the same q). The next `begin_step`
+        decides the modes.
         """
         if self.slip and x[1] * self.slip < 0.0:
             x = list(x)
             x[1] = 0.0
+        if self.slack_web:
+            if self.span_slack:
+                if x[-1] < 0.0:
+                    x = list(x)
+                    x[2], x[-1] = -x[-1] / self.coefficients.compliance, 0.0
+            elif x[2] < 0.0:
+                x = list(x)
+                x[2], x[-1] = 0.0, -x[2] * self.coefficients.compliance
         return x
 
     def _future_derivatives(self, t: float, x: list[float], u: Mapping[str, float]
                             ) -> list[float]:
-        """dx/dt with the build-down state and/or the friction brake, (8)-(13) and (9').
+        """dx/dt with the build-down state, the friction brake and/or the slack web,
+        (8)-(13), (9') and (10s).
 
-        (8), (10), (11), (12) are the paper's; the unwind equation (9) takes the brake
-        torque of the selected model and, with build-down, J1(R1) and the kinematic term
-        ω1·dR1/dt of (9').
+        (8), (11), (12) are the paper's; the unwind equation (9) takes the brake torque
+        of the selected model and, with build-down, J1(R1) and the kinematic term
+        ω1·dR1/dt of (9'); the span is (10) while taut and (10s) while slack.
         """
         c, prm = self.coefficients, self.params
         p, v1, t1, n, v2 = x[:5]
+        if self.slack_web:
+            t1 = web_tension(t1, x[-1], self.span_slack, c.compliance)
         rates = list(winder_rates(c, p, v1, t1, n, v2, u["V"], u["v2ref"]))
         if self.friction:
             slip = self.slip
@@ -612,23 +696,26 @@ class Winder(Plant):
         else:
             slip = 1.0
             brake_pressure = p
-        if not self.build_down:
-            if slip:
-                rates[1] = (-c.b1_over_j1 * v1 + c.r1sq_over_j1 * t1                  # (9)
-                            - c.r1ktb_over_j1 * brake_pressure)
-            else:
-                rates[1] = 0.0                                       # stuck: v1 stays 0
-            return rates
-        R1 = x[5]
         if not slip:
             rates[1] = 0.0                                           # stuck: v1 stays 0,
-            rates.append(0.0)                                        # so does R1
-            return rates
-        dR1 = radius_rate(R1, v1, prm.h, prm.R_core)                                # (13)
-        J1 = unwind_inertia(prm, R1)
-        rates[1] = ((R1 * (R1 * t1 - prm.K_TB * brake_pressure) - prm.B1 * v1) / J1  # (9')
-                    + v1 / R1 * dR1)
-        rates.append(dR1)
+            if self.build_down:
+                rates.append(0.0)                                    # so does R1
+        elif not self.build_down:
+            rates[1] = (-c.b1_over_j1 * v1 + c.r1sq_over_j1 * t1                      # (9)
+                        - c.r1ktb_over_j1 * brake_pressure)
+        else:
+            R1 = x[5]
+            dR1 = radius_rate(R1, v1, prm.h, prm.R_core)                            # (13)
+            J1 = unwind_inertia(prm, R1)
+            rates[1] = ((R1 * (R1 * t1 - prm.K_TB * brake_pressure) - prm.B1 * v1) / J1  # (9')
+                        + v1 / R1 * dR1)
+            rates.append(dR1)
+        if self.slack_web:
+            if self.span_slack:                                 # t1 stays 0, slack moves
+                rates.append(-c.compliance * rates[2])                             # (10s)
+                rates[2] = 0.0
+            else:
+                rates.append(0.0)                               # (10), slack stays 0
         return rates
 
 

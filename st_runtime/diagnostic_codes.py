@@ -5,7 +5,9 @@ with a title, an explanation written for someone who knows CODESYS or TwinCAT, a
 small wrong/right pair of ST files. The examples are real programs: the tests parse and
 check them, so `wrong` must produce its code and `right` must not. Codes about the file
 itself (E004, E005) cannot be shown as ST; their examples are command lines and they are
-marked `checkable=False`.
+marked `checkable=False`. The P codes are those of a plant written as equations
+(plant/equations*.py, docs/plant.md); their examples are equations files, which the
+tests load as plants.
 """
 
 from __future__ import annotations
@@ -21,8 +23,10 @@ class CodeDoc:
     """The documentation of one diagnostic code.
 
     `wrong` and `right` are complete ST files (or, when `checkable` is False, short
-    command lines): `wrong` triggers the code, `right` is the same idea written correctly.
-    Codes starting with E are errors, codes starting with W are warnings.
+    command lines; for P codes, equations files): `wrong` triggers the code, `right` is
+    the same idea written correctly. Codes starting with E are errors, codes starting
+    with W are warnings, codes starting with P are errors of a plant written as
+    equations.
     """
 
     code: str
@@ -36,6 +40,11 @@ class CodeDoc:
     def is_warning(self) -> bool:
         """True for W codes, which never stop the pipeline."""
         return self.code.startswith("W")
+
+    @property
+    def is_equations(self) -> bool:
+        """True for P codes, whose examples are equations files rather than ST."""
+        return self.code.startswith("P")
 
 
 def _doc(code: str, title: str, explanation: str, wrong: str, right: str,
@@ -1277,6 +1286,190 @@ _DOCS: tuple[CodeDoc, ...] = (
             a := 1;
         END_PROGRAM
         """),
+    # ---- plants written as equations (plant/equations*.py, docs/plant.md)
+    _doc("P001", "syntax error in the equations", """
+        The equations text (`text`, or the file `text_file` names) does not parse: a
+        parenthesis not closed, an operator with nothing after it, two names without an
+        operator between them, a line that is neither `der(x) = ...` nor `y = ...`. A
+        line continues while a parenthesis is open, so a missing ')' is often reported at
+        the end of the equations. The position is in the project file (or the equations
+        file), where the text stands.
+        """, r'''
+        states = { h = 0.2 }
+        parameters = { k = 0.01 }
+        text = """
+        der(h) = -k * sqrt(h
+        """
+        ''', r'''
+        states = { h = 0.2 }
+        parameters = { k = 0.01 }
+        text = """
+        der(h) = -k * sqrt(h)
+        """
+        '''),
+    _doc("P002", "unknown name or function in the equations", """
+        An expression uses a name that is no state, input, parameter, output or constant
+        (pi) of the model, calls a function the language does not have, or names a
+        function without calling it. Names are case-sensitive, unlike ST. Declare the name
+        in `states`, `inputs` or `parameters`, define it as an output (`y = ...`), or fix
+        the spelling; the note suggests the closest known name.
+        """, r'''
+        states = { h = 0.2 }
+        parameters = { k = 0.01 }
+        text = """
+        der(h) = -k * sqrt(hh)
+        """
+        ''', r'''
+        states = { h = 0.2 }
+        parameters = { k = 0.01 }
+        text = """
+        der(h) = -k * sqrt(h)
+        """
+        '''),
+    _doc("P003", "state without its equation", """
+        Every state needs exactly one `der(x) = ...` line: the integrator cannot step a
+        state whose derivative is not given. Write its equation (`der(x) = 0` for a state
+        that holds its value), or, if it is computed from the others rather than
+        integrated, make it an output (`x = ...`) and remove it from `states`.
+        """, r'''
+        states = { h = 0.2, T = 20.0 }
+        parameters = { k = 0.01 }
+        text = """
+        der(h) = -k * sqrt(h)
+        """
+        ''', r'''
+        states = { h = 0.2, T = 20.0 }
+        parameters = { k = 0.01 }
+        text = """
+        der(h) = -k * sqrt(h)
+        der(T) = (20.0 - T) / 60.0
+        """
+        '''),
+    _doc("P004", "der() of something that is not a state", """
+        `der(x) = ...` gives the derivative of a state, but `x` is an input, a parameter,
+        an output or not declared at all. A value that changes by an equation of its own
+        must be declared in `states` with its initial value; an input's value comes from
+        the program and a parameter's from the table (or a scenario's
+        `plant_parameters`).
+        """, r'''
+        states = { T = 20.0 }
+        parameters = { T_amb = 20.0, tau = 60.0 }
+        text = """
+        der(T) = (T_amb - T) / tau
+        der(T_amb) = 0.01
+        """
+        ''', r'''
+        states = { T = 20.0, T_amb = 20.0 }
+        parameters = { tau = 60.0 }
+        text = """
+        der(T) = (T_amb - T) / tau
+        der(T_amb) = 0.01
+        """
+        '''),
+    _doc("P005", "equation given twice", """
+        An output is assigned twice, or a state's `der()` is given twice. An equations
+        plant is a set of equations, not a sequence of assignments as in ST: each output
+        has one definition and each state one derivative, in any order. Keep one
+        (combine the two expressions, with `if(c, a, b)` where they are alternatives).
+        """, r'''
+        states = { h = 0.2 }
+        parameters = { k = 0.01 }
+        text = """
+        q_out = k * sqrt(h)
+        q_out = k * h
+        der(h) = -q_out
+        """
+        ''', r'''
+        states = { h = 0.2 }
+        parameters = { k = 0.01 }
+        text = """
+        q_out = k * sqrt(h)
+        der(h) = -q_out
+        """
+        '''),
+    _doc("P006", "algebraic loop between outputs", """
+        An output depends on itself, directly or through other outputs, so no order of
+        computing them exists (outputs are computed in the order their dependencies
+        need, not in the order written). Solve the loop by hand, or break it with a
+        state, for example a first-order lag `der(y) = (u - y) / tau` where the real
+        system has one.
+        """, r'''
+        states = { h = 0.2 }
+        parameters = { k = 0.01 }
+        text = """
+        q_out = k * sqrt(h) + 0.1 * q_back
+        q_back = 0.5 * q_out
+        der(h) = q_back - q_out
+        """
+        ''', r'''
+        states = { h = 0.2 }
+        parameters = { k = 0.01 }
+        text = """
+        q_out = k * sqrt(h) / (1 - 0.1 * 0.5)
+        q_back = 0.5 * q_out
+        der(h) = q_back - q_out
+        """
+        '''),
+    _doc("P007", "assignment to a state, input or parameter, or a reserved name", """
+        `name = ...` defines an output, so the name may not be a state (its equation is
+        `der(x) = ...`), an input (the program writes it) or a parameter (the table and
+        the scenarios give it), nor a reserved name of the language (a keyword, a
+        function such as `max`, the constant `pi`); a state, input or parameter may not
+        be declared with a reserved name either. Give the output a name of its own.
+        """, r'''
+        states = { h = 0.2 }
+        parameters = { k = 0.01 }
+        text = """
+        h = max(h, 0)
+        der(h) = -k * sqrt(h)
+        """
+        ''', r'''
+        states = { h = 0.2 }
+        parameters = { k = 0.01 }
+        text = """
+        level = max(h, 0)
+        der(h) = -k * sqrt(level)
+        """
+        '''),
+    _doc("P008", "condition where a number is needed, or the reverse", """
+        The language keeps numbers and conditions apart, as ST keeps REAL and BOOL: the
+        first argument of `if()` and the operands of `and`, `or`, `not` must be
+        conditions (comparisons), arithmetic and the functions need numbers, and a
+        `der()` must be a number. An input or state used as a switch is a number: compare
+        it (`pump > 0.5`). A function called with the wrong number of arguments is
+        reported here too.
+        """, r'''
+        states = { h = 0.2 }
+        inputs = { pump = 0.0 }
+        text = """
+        der(h) = if(pump, 0.02, 0) - 0.01 * h
+        """
+        ''', r'''
+        states = { h = 0.2 }
+        inputs = { pump = 0.0 }
+        text = """
+        der(h) = if(pump > 0.5, 0.02, 0) - 0.01 * h
+        """
+        '''),
+    _doc("P009", "mistake in the equations table", """
+        The table around the equations is wrong: an unknown key (the keys are states,
+        inputs, parameters, units, text or text_file, name, file), a value that is not a
+        number, a name declared twice or not usable as a name, a unit for a name the
+        model does not have, no states, neither or both of text and text_file, a file
+        that cannot be read, or a file that is not TOML.
+        """, r'''
+        states = { h = 0.2 }
+        parameter = { k = 0.01 }
+        text = """
+        der(h) = -k * sqrt(h)
+        """
+        ''', r'''
+        states = { h = 0.2 }
+        parameters = { k = 0.01 }
+        text = """
+        der(h) = -k * sqrt(h)
+        """
+        '''),
     # ---- vendor libraries (st_runtime/libraries, docs/libraries.md)
     _doc("W030", "library that stplc does not have", """
         The project references a library (a TwinCAT `.plcproj`'s PlaceholderReference or

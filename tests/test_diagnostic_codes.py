@@ -3,7 +3,9 @@
 Every code is documented, and the documentation is kept honest: each checkable `wrong`
 example must make the parser or checker report its code, and each `right` example must
 be free of errors and of that code. Scanning the package source for code strings makes
-sure a code cannot be added to the checker without documenting it here.
+sure a code cannot be added to the checker without documenting it here. The P codes of
+plants written as equations (plant/equations*.py) are held to the same: their examples
+are equations files, loaded as plants.
 """
 
 from __future__ import annotations
@@ -13,14 +15,19 @@ from pathlib import Path
 
 import pytest
 
+import plant
 import st_runtime
+from plant.equations import EquationError, load_equations
+from st_runtime.cli import main
 from st_runtime.diagnostic_codes import CODES, CodeDoc, explain
 from st_runtime.diagnostics import Diagnostic
 from st_runtime.frontend.parser import parse_file, parse_text
 from st_runtime.semantics.checker import check
 
 PACKAGE_DIR = Path(st_runtime.__file__).parent
+PLANT_DIR = Path(plant.__file__).parent
 CODE_IN_SOURCE = re.compile(r"""["']([EW]0\d\d)["']""")
+EQUATION_CODE_IN_SOURCE = re.compile(r"""["'](P0\d\d)["']""")
 
 # Codes whose `wrong` example is correct but not diagnosed because of a checker bug:
 # code -> reason. Those cases run as strict xfails, so a fix shows up as XPASS.
@@ -44,7 +51,7 @@ def describe(diags: list[Diagnostic]) -> str:
 def checkable_cases() -> list:
     cases = []
     for code, doc in CODES.items():
-        if not doc.checkable:
+        if not doc.checkable or doc.is_equations:
             continue
         marks = ()
         if code in KNOWN_CHECKER_BUGS:
@@ -72,7 +79,7 @@ def test_every_code_is_documented(code: str) -> None:
     doc = CODES[code]
     assert isinstance(doc, CodeDoc)
     assert doc.code == code
-    assert re.fullmatch(r"[EW]0\d\d", code)
+    assert re.fullmatch(r"[EWP]0\d\d", code)
     assert doc.title.strip()
     assert doc.explanation.strip()
     assert doc.wrong.strip()
@@ -111,13 +118,47 @@ def test_wrong_example_reports_its_code(doc: CodeDoc) -> None:
         assert all(d.is_error for d in hits), describe(hits)
 
 
-@pytest.mark.parametrize("doc", [pytest.param(d, id=c) for c, d in CODES.items() if d.checkable])
+@pytest.mark.parametrize("doc", [pytest.param(d, id=c) for c, d in CODES.items()
+                                 if d.checkable and not d.is_equations])
 def test_right_example_is_accepted(doc: CodeDoc) -> None:
     diags = diagnose(doc.right, f"{doc.code}_right.st")
     errors = [d for d in diags if d.is_error]
     assert not errors, f"the right example of {doc.code} has errors: {describe(errors)}"
     same = [d for d in diags if d.code == doc.code]
     assert not same, f"the right example of {doc.code} still reports it: {describe(same)}"
+
+
+EQUATION_DOCS = [pytest.param(d, id=c) for c, d in CODES.items() if d.is_equations]
+
+
+def test_the_equation_language_codes_are_documented() -> None:
+    assert [d.values[0].code for d in EQUATION_DOCS] == [f"P00{i}" for i in range(1, 10)]
+
+
+@pytest.mark.parametrize("doc", EQUATION_DOCS)
+def test_wrong_equations_example_reports_its_code(doc: CodeDoc) -> None:
+    with pytest.raises(EquationError) as info:
+        load_equations(doc.wrong, f"{doc.code}_wrong.toml")
+    codes = [d.code for d in info.value.diagnostics]
+    assert codes == [doc.code], str(info.value)
+    assert all(d.is_error for d in info.value.diagnostics)
+
+
+@pytest.mark.parametrize("doc", EQUATION_DOCS)
+def test_right_equations_example_is_a_plant(doc: CodeDoc) -> None:
+    model = load_equations(doc.right, f"{doc.code}_right.toml")
+    equations_plant = model()
+    rates = equations_plant.derivatives(0.0, equations_plant.initial_state(),
+                                        dict(model.default_inputs))
+    assert len(rates) == len(model.states)
+
+
+def test_stplc_explain_p003(capsys) -> None:
+    assert main(["explain", "P003"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("P003: state without its equation\n\n")
+    assert "der(x) = ..." in out and "\nWrong:\n" in out and "\nRight:\n" in out
+    assert "    der(T) = (20.0 - T) / 60.0" in out
 
 
 def test_file_level_codes(tmp_path: Path) -> None:
@@ -184,5 +225,18 @@ def test_every_code_in_the_source_is_documented() -> None:
 
 
 def test_every_documented_code_is_used() -> None:
-    stale = sorted(set(CODES) - set(source_codes()))
+    stale = sorted(set(CODES) - set(source_codes()) - set(equation_source_codes()))
     assert not stale, f"codes documented in CODES but never reported: {stale}"
+
+
+def equation_source_codes() -> set[str]:
+    """Every P code string in the equation language's modules (plant/equations*.py)."""
+    return {code for path in sorted(PLANT_DIR.glob("equations*.py"))
+            for code in EQUATION_CODE_IN_SOURCE.findall(path.read_text(encoding="utf-8"))}
+
+
+def test_every_equation_language_code_in_the_source_is_documented() -> None:
+    found = equation_source_codes()
+    assert {"P001", "P009"} <= found, "the source scan found nothing"
+    undocumented = sorted(found - set(CODES))
+    assert not undocumented, f"P codes reported but not documented: {undocumented}"

@@ -222,8 +222,10 @@ def test_faults_are_located_at_the_failing_expression():
 
 
 def winder_pair():
-    """plant/winder.py and tests/equations/winder.toml with the documented parameters."""
+    """plant/winder.py and tests/equations/winder.toml with the documented parameters:
+    the paper's model on both sides (motor-like brake, elastic span, constant R1)."""
     params = winder.load_params()
+    assert params.paper_model
     model = load_equations(WINDER_EQUATIONS.read_text(encoding="utf-8"), WINDER_EQUATIONS)
     values = {name: getattr(params, name) for name in model.parameters}
     return winder.Winder(params), model(values)
@@ -268,3 +270,59 @@ def test_the_winder_as_equations_has_the_winder_s_stability_report():
     r_ref = stability_report(ref, x, top.inputs(), 0.01)
     r_eq = stability_report(eq, x, top.inputs(), 0.01)
     assert r_eq.fastest == pytest.approx(r_ref.fastest, rel=1e-6)
+
+
+# ------------------------------------------------------- the winder with a slack web
+
+WINDER_SLACK_EQUATIONS = HERE / "equations" / "winder_slack.toml"
+
+
+def slack_winder_pair():
+    """plant/winder.py with the slack web (and the paper's motor-like brake, which the
+    equations can write) and tests/equations/winder_slack.toml, both at 25 m/s, 800 N."""
+    from dataclasses import replace
+
+    params = replace(winder.load_params(), web_model="slack")
+    model = load_equations(WINDER_SLACK_EQUATIONS.read_text(encoding="utf-8"),
+                           WINDER_SLACK_EQUATIONS)
+    top = winder.steady_state(params, 25.0, 800.0).states()
+    hybrid = winder.Winder(params, initial=top)
+    continuous = model({name: getattr(params, name) for name in model.parameters},
+                       initial={**{k: v for k, v in top.items() if k != "t1"}, "q": top["t1"]})
+    return hybrid, continuous
+
+
+# (start s, V, v2ref): a speed step down under full brake (the windup stops faster than
+# the unwind: slack), the brake back (the slack is taken up: a snap and bounces), then a
+# second stop.
+SLACK_STEPS = [(0.0, 3.012, 25.0), (2.0, 10.0, 22.0), (8.0, 3.0, 22.0), (20.0, 10.0, 10.0),
+               (30.0, 4.0, 10.0)]
+
+
+def test_the_slack_web_as_equations_follows_the_hybrid_plant():
+    """The hybrid plant keeps t1 and slack and switches between them at step ends; the
+    equations keep one state q (tension, or −EA/L × slack) with t1 = max(q, 0). Both
+    integrate the same continuous law, (10) at max(q, 0), so over 40 s of slack, take-up
+    snaps (up to 46 kN) and bounces at 10 ms the tension, the slack and the speeds agree
+    to 1e-9 relative of each signal's largest magnitude (what is left is the rounding of
+    the two representations of one length)."""
+    hybrid, continuous = slack_winder_pair()
+    assert hybrid.states[-1] == "slack" and continuous.states[2] == "q"
+    a, b = Integrator(hybrid, 0.01), Integrator(continuous, 0.01)
+    signals = ("t1", "slack", "v1", "v2", "p", "n")
+    scale = dict.fromkeys(signals, 0.0)
+    diffs = dict.fromkeys(signals, 0.0)
+    switches, was_slack = 0, False
+    for k in range(4000):
+        V, v2ref = [(V, r) for start, V, r in SLACK_STEPS if k * 0.01 >= start - 1e-12][-1]
+        u = {"V": V, "v2ref": v2ref}
+        out_a, out_b = hybrid.output(a.step(u), u), continuous.output(b.step(u), u)
+        for name in signals:
+            scale[name] = max(scale[name], abs(out_a[name]))
+            diffs[name] = max(diffs[name], abs(out_a[name] - out_b[name]))
+        assert out_a["t1"] >= 0.0 and out_b["t1"] >= 0.0
+        switches += (a.x[-1] > 0.0) != was_slack
+        was_slack = a.x[-1] > 0.0
+    assert switches >= 6 and scale["slack"] > 50.0 and scale["t1"] > 20000.0
+    worst = max(diffs[name] / scale[name] for name in signals)
+    assert worst <= 1e-9, diffs

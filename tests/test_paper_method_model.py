@@ -323,7 +323,8 @@ def both_configurations(tmp_path_factory):
     assert text.count("[scenario]\n") == 1
     paper_brake = tmp_path_factory.mktemp("paper_brake") / PRODUCTION_RUN.name
     paper_brake.write_text(text.replace(
-        "[scenario]\n", '[scenario]\nplant_parameters = { brake_model = "motor" }\n'),
+        "[scenario]\n", '[scenario]\nplant_parameters = { brake_model = "motor", '
+        'web_model = "elastic" }\n'),
         encoding="utf-8")
     python_plant = run_scenario(paper_brake, project_dir=WINDER)
     st_plant = run_scenario(PRODUCTION_RUN, project_dir=WINDER / "paper_method")
