@@ -269,7 +269,7 @@ def _run_scenario_case(case: Case, artifacts: Optional[str], update_golden: bool
     from .scenario import ScenarioError, run_scenario
     try:
         result = run_scenario(case.path, trace_dir=artifacts, update_golden=update_golden,
-                              trace_name=case.trace_name or None)
+                              trace_name=case.trace_name or None, record_traced=True)
     except ScenarioError as exc:    # e.g. the file changed since it was collected
         return CaseResult(case, "failed", problems=[str(exc)])
     problems = [str(f) for f in result.failures]

@@ -188,7 +188,7 @@ set = { "GLOBALS.hmiRun" = true }
 [[expect]]
 kind = "no_fault"
 """)
-    columns = scenario.prepare_scenario(path, WINDER)[1].columns
+    columns = scenario.prepare_scenario(path, WINDER, record_traced=True)[1].columns
     # GLOBALS' three (and the project's traced hmiEPVoltage), plant.t1, Regulator's two,
     # eng.%IW0, then the rest of the project's [trace] signals, each once.
     assert [names for _, names in scenario._column_groups(columns)] == [
@@ -212,7 +212,8 @@ kind = "no_fault"
 
 def test_every_violated_expectation_is_reported_with_its_time_and_value(tmp_path):
     path = write(tmp_path, VIOLATED)
-    result = run_scenario(path, project_dir=WINDER, trace_dir=tmp_path / "out")
+    result = run_scenario(path, project_dir=WINDER, trace_dir=tmp_path / "out",
+                          record_traced=True)
     assert not result.passed and len(result.failures) == 6
     by_kind = {f.expectation.split()[0]: f for f in result.failures}
     within = by_kind["within"]

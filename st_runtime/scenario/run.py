@@ -52,7 +52,8 @@ class ScenarioResult:
 def run_scenario(path: str | Path, project_dir: Optional[str | Path] = None,
                  trace_dir: Optional[str | Path] = None,
                  update_golden: bool = False,
-                 trace_name: Optional[str] = None) -> ScenarioResult:
+                 trace_name: Optional[str] = None,
+                 record_traced: bool = False) -> ScenarioResult:
     """Run a scenario on its project's machine and check its expectations.
 
     With `update_golden`, each matches_trace expectation writes the run's samples of its
@@ -63,8 +64,11 @@ def run_scenario(path: str | Path, project_dir: Optional[str | Path] = None,
     recorded signals are written as `<trace_dir>/<trace_name>` (default: a
     `stplc-scenarios-<user>` directory in the system's temporary directory, and the scenario's
     stem + `.csv`). Mistakes raise ScenarioError before anything runs; a PLC fault ends
-    the run and is reported as a failure."""
-    prepared = prepare_scenario(path, project_dir, update_golden)
+    the run and is reported as a failure. With `record_traced` (`stplc test`), the
+    samples (and a failure's trace) hold every column the project traces besides the
+    expectations' signals, so that `stplc plot` draws the whole picture of a failure (at
+    the cost of reading them at every sample)."""
+    prepared = prepare_scenario(path, project_dir, update_golden, record_traced)
     return run_bound(*prepared, trace_dir, update_golden, trace_name=trace_name)
 
 
@@ -76,10 +80,10 @@ def default_project_dir(path: str | Path) -> Path:
 
 
 def prepare_scenario(path: str | Path, project_dir: Optional[str | Path] = None,
-                     update_golden: bool = False) -> tuple:
+                     update_golden: bool = False, record_traced: bool = False) -> tuple:
     """Load a scenario, its project's program and machine, and resolve every name it
     uses: what `run_scenario` runs, and how `stplc test` finds every mistake before it
-    runs anything. Raises ScenarioError."""
+    runs anything (`record_traced`: see `run_scenario`). Raises ScenarioError."""
     from ..machine import Machine
     from ..project import ProjectError, find_project, load_project
     from ..runtime.program import LoadError, load
@@ -115,10 +119,9 @@ def prepare_scenario(path: str | Path, project_dir: Optional[str | Path] = None,
         project.check_columns(machine)
     except ProjectError as exc:
         raise ScenarioError(str(exc)) from None
-    # A failing run's saved trace holds every column the project traces besides the
-    # expectations' signals, so that `stplc plot` draws the whole picture of a failure.
-    traced = project.trace_signals or [name for name, _ in machine.columns()]
-    scenario.record = list(dict.fromkeys([*scenario.record, *traced]))
+    if record_traced:
+        traced = project.trace_signals or [name for name, _ in machine.columns()]
+        scenario.record = list(dict.fromkeys([*scenario.record, *traced]))
 
     return bind_scenario(scenario, machine, update_golden)
 
