@@ -233,9 +233,10 @@ def test_no_progress_bar_when_stderr_is_not_a_terminal():
     assert r.returncode == 0 and "virtual time" not in r.stderr and "\x1b[" not in r.stderr
 
 
-def _run_in_pty(args: list[str], keys: list[tuple[float, bytes]], rows=24, cols=80):
+def _run_in_pty(args: list[str], keys: list[tuple[float | str, bytes]], rows=24, cols=80):
     """Run stplc under a pseudo-terminal of rows×cols, send `keys` after the given delays
-    (s), and return (exit status, everything it wrote)."""
+    (s), or once the given text has appeared (within 60 s), and return (exit status,
+    everything it wrote)."""
     import fcntl
     import pty
     import select
@@ -255,10 +256,10 @@ def _run_in_pty(args: list[str], keys: list[tuple[float, bytes]], rows=24, cols=
     os.close(slave)
     out = b""
 
-    def pump(seconds: float) -> None:
+    def pump(seconds: float, until: bytes = b"") -> None:
         nonlocal out
         end = time.monotonic() + seconds
-        while time.monotonic() < end:
+        while time.monotonic() < end and not (until and until in out):
             if select.select([master], [], [], 0.05)[0]:
                 try:
                     out += os.read(master, 65536)
@@ -267,7 +268,10 @@ def _run_in_pty(args: list[str], keys: list[tuple[float, bytes]], rows=24, cols=
 
     try:
         for delay, key in keys:
-            pump(delay)
+            if isinstance(delay, str):
+                pump(60.0, delay.encode())
+            else:
+                pump(delay)
             os.write(master, key)
         pump(1.5)
         status = proc.wait(timeout=20)
@@ -321,20 +325,21 @@ def _plain(screen: str) -> str:
 
 @pytest.mark.skipif(sys.platform == "win32", reason="needs a pseudo-terminal")
 def test_a_pause_does_not_catch_up_and_q_reports_the_time_shown(tmp_path):
-    """Paced at 10x, paused 4 s: the run resumes where it stopped (without the fix it
-    caught up 40 s of virtual time at once), and `q` reports the time the monitor
+    """Paced at 10x, paused 3 s: the run resumes where it stopped (without the fix it
+    caught up 30 s of virtual time at once), and `q` reports the time the monitor
     showed (it reported 0 s for a scenario's run)."""
     import re
 
     status, screen = _run_in_pty(["monitor", "programs/winder", "--speed", "10"],
-                                 [(2.5, b" "), (4.0, b" "), (1.0, b"q")], cols=100)
+                                 [(2.0, b" "), (3.0, b" "), (0.5, b"q")], cols=100)
     text = _plain(screen)
     assert status == 1, text[-2000:]          # the scenario stopped: not checked
     stopped = re.search(r"stopped by the operator at t = ([\d.]+) s", text)
     assert stopped, text[-2000:]
     quit_at = float(stopped.group(1))
-    # At most 3.5 s of wall time unpaused (the start-up included) at 10x real time.
-    assert 0.0 < quit_at < 36.0, quit_at
+    # At most 2.5 s of wall time unpaused (the start-up included) at 10x real time;
+    # with the pause caught up, 55 s.
+    assert 0.0 < quit_at < 30.0, quit_at
     assert f"stopped at {quit_at:g} s of its 200 s, not checked" in text
 
 
@@ -343,7 +348,8 @@ def test_a_pause_does_not_catch_up_and_q_reports_the_time_shown(tmp_path):
 def test_the_final_screen_shows_the_whole_verdict(cols):
     import re
 
-    status, screen = _run_in_pty(["monitor", "programs/winder"], [(12.0, b"x")], cols=cols)
+    status, screen = _run_in_pty(["monitor", "programs/winder"],
+                                 [("press any key", b"x")], cols=cols)
     text = _plain(screen)
     assert status == 0, text[-2000:]
     final = text[:text.rfind("the run has ended")]
