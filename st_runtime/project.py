@@ -361,7 +361,7 @@ def _couplings(project: Project, program: Any) -> list[Any]:
         couplings.append(coupling)
     if project.speed_reference:
         signal = project.speed_reference.get("signal", "v2ref")
-        name, _, signal = signal.rpartition(".") if named else ("", "", signal)
+        name, _, signal = signal.partition(".") if named else ("", "", signal)
         if name not in built:
             raise ProjectError(f"{path}: error: [speed_reference] signal "
                                f"'{project.speed_reference.get('signal')}' names no plant "

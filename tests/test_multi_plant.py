@@ -226,3 +226,29 @@ def test_a_plants_ranges_reach_the_monitor_and_the_opcua_server():
         server.stop()
     assert (bounds.Low, bounds.High) == (0.0, 2.0) and unit.DisplayName.Text == "m"
     assert children == 1          # q_out: its unit only, no EURange for a half-open range
+
+
+def test_the_winder_as_a_named_plant_gets_its_speed_reference_by_name(tmp_path):
+    """The winder project with its plant named `line`: the channels, the speed
+    reference and the trace name `line.<signal>`; the run is the unnamed plant's."""
+    import re
+
+    folder = tmp_path / "named"
+    shutil.copytree(ROOT / "programs" / "winder", folder)
+    toml = folder / "stplc.toml"
+    text = toml.read_text()
+    text = text.replace("[plant]\n", "[plant.line]\n", 1)
+    text = re.sub(r'^signal = "(\w+)"', r'signal = "line.\1"', text, flags=re.M)
+    text = re.sub(r'"plant\.(\w+)"', r'"plant.line.\1"', text)
+    toml.write_text(text)
+    runs = {}
+    for name, project in (("named", folder), ("unnamed", ROOT / "programs" / "winder")):
+        trace = tmp_path / f"{name}.csv"
+        r = stplc("run", str(project), "--duration", "5s", "--trace", str(trace))
+        assert r.returncode == 0, r.stderr
+        runs[name] = read_csv(str(trace))
+    assert runs["named"][0] == [n.replace("plant.", "plant.line.") for n in runs["unnamed"][0]]
+    # The same machine, the same trace, byte for byte (eng.%QW0 is NaN before the first
+    # write, which == does not see as equal).
+    assert (tmp_path / "named.csv").read_text().splitlines()[1:] == \
+        (tmp_path / "unnamed.csv").read_text().splitlines()[1:]
