@@ -96,10 +96,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
         try:
             scenario = load_scenario(project.scenario)
+            scenario.apply_to_project(project)
         except ScenarioError as exc:
             print(exc, file=sys.stderr)
             return 1
-        scenario.apply_to_project(project)
     if program.timing is not None:
         # The run's mode first: the plant coupling and the trace ask for the tasks too.
         try:
@@ -110,7 +110,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     try:
         machine = _machine(program, project, args)
     except ProjectError as exc:
-        print(exc, file=sys.stderr)
+        print(exc if scenario is None else scenario.located_project_error(str(exc)),
+              file=sys.stderr)
         return 1
     except (TaskError, ValueError, TraceError) as exc:
         where = f"{exc.span}: error: {exc.message}" if isinstance(exc, TaskError) else f"stplc: error: {exc}"

@@ -65,7 +65,7 @@ def build_parser(handlers: Mapping[str, Callable[[argparse.Namespace], int]]
                       "it as a glob)")
     test.add_argument("-j", "--jobs", type=_job_count, default=1, metavar="N",
                       help="run tests in N worker processes")
-    test.add_argument("--junit", metavar="PATH", help="write a JUnit XML report to PATH")
+    test.add_argument("--junit", metavar="PATH", type=_file_path, help="write a JUnit XML report to PATH")
     test.add_argument("--artifacts", metavar="DIR",
                       help="where traces of failing scenarios are saved (default: "
                       "stplc-scenarios-<user> in the system's temporary directory)")
@@ -143,9 +143,9 @@ def _add_run_arguments(run: argparse.ArgumentParser, monitor: bool = False) -> N
     run.add_argument("--cpu", metavar="PROFILE",
                      help="CPU cost profile for virtual time (default: the project file's "
                           "[cpu], else 'default'): " + ", ".join(_profiles()))
-    run.add_argument("--trace", metavar="PATH",
+    run.add_argument("--trace", metavar="PATH", type=_file_path,
                      help="stream a CSV trace: time, then plant signals, ST variables, raw I/O")
-    run.add_argument("--stats-json", metavar="PATH",
+    run.add_argument("--stats-json", metavar="PATH", type=_file_path,
                      help="write the task statistics to PATH as JSON")
     run.add_argument("--task-watchdog", action="append", default=[], type=task_watchdog,
                      metavar="TASK=TIME[:N]",
@@ -236,6 +236,13 @@ def task_watchdog(text: str) -> tuple[str, int, int]:
     if sensitivity < 1:
         raise argparse.ArgumentTypeError("the watchdog sensitivity must be at least 1")
     return name, duration(limit), sensitivity
+
+
+def _file_path(text: str) -> str:
+    """A file to write: not empty (an empty path, `--trace ''`, writes nothing)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("an empty path names no file")
+    return text
 
 
 def _positive_float(text: str) -> float:

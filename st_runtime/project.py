@@ -255,6 +255,10 @@ def load_project(path: Path) -> Project:
     return result
 
 
+MAX_SUBSTEPS = 10_000
+"""The most RK4 sub-steps a plant period may take (a plant that needs more is stiffer
+than a fixed-step integrator serves: shorten the plant task's period)."""
+
 CHANNEL_TABLES = ("analog_inputs", "analog_outputs", "digital_inputs", "digital_outputs", "encoders")
 
 
@@ -307,9 +311,9 @@ def _plant(path: Path, table: dict, where: str) -> dict[str, Any]:
         raise ProjectError(f"{path}: error: [{where}] task must name the task that steps "
                            "the plant")
     substeps = table.get("substeps", 1)
-    if not (substeps == "auto" or (_whole(substeps) and substeps >= 1)):
-        raise ProjectError(f"{path}: error: [{where}] substeps must be a whole number >= 1 "
-                           "or \"auto\"")
+    if not (substeps == "auto" or (_whole(substeps) and 1 <= substeps <= MAX_SUBSTEPS)):
+        raise ProjectError(f"{path}: error: [{where}] substeps must be a whole number from 1 "
+                           f"to {MAX_SUBSTEPS:,} or \"auto\", not {substeps!r}")
     out = dict(table)
     if "params" in out:
         params = path.parent / str(out["params"])
@@ -429,6 +433,9 @@ def _channels(project: Project, program: Any,
             if given is None:
                 raise ProjectError(f"{path}: error: {where}: missing key 'signal' (signals: "
                                    f"{known})")
+            if not isinstance(given, str):
+                raise ProjectError(f"{path}: error: {where}: signal must be the name of a "
+                                   f"plant signal (\"t1\"), not {given!r}")
             if given not in signals:
                 raise ProjectError(f"{path}: error: {where}: unknown signal '{given}' "
                                    f"(signals: {known})")
@@ -499,6 +506,11 @@ def _checked_substeps(project: Project, where: str, settings: dict[str, Any], bu
                               if fault.span else "")) from None
     needed = max(r.suggested_substeps for r in reports)
     if substeps == "auto":
+        if needed > MAX_SUBSTEPS:
+            worst = max(reports, key=lambda r: r.lambda_dt)
+            raise ProjectError(f"{path}: error: [{where}] substeps = \"auto\" would take "
+                               f"{needed:,} sub-steps, more than {MAX_SUBSTEPS:,}: {worst}; "
+                               "step the plant in a faster task")
         return needed, []
     if substeps < needed:
         worst = max(reports, key=lambda r: r.lambda_dt)
@@ -622,8 +634,10 @@ def _channel_arguments(entry: dict, kind: type, given: tuple[str, ...] = (),
             continue
         value = args.pop(toml)
         if len(names) == 2:
-            if not isinstance(value, list) or len(value) != 2:
-                raise ValueError(f"{toml} must be a pair [min, max], not {value!r}")
+            if not isinstance(value, list) or len(value) != 2 or \
+                    not all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                            for v in value):
+                raise ValueError(f"{toml} must be a pair of numbers [min, max], not {value!r}")
             args.update(zip(names, value))
         else:
             args[names[0]] = value
@@ -721,7 +735,7 @@ def _defines(path: Path, value: Any) -> dict[str, Optional[str]]:
 def _cpu(path: Path, table: dict) -> CostProfile:
     settings = dict(table)
     base_name = settings.pop("profile", "default")
-    if base_name not in PROFILES:
+    if not isinstance(base_name, str) or base_name not in PROFILES:
         raise ProjectError(f"{path}: error: [cpu] profile '{base_name}' is not one of "
                            f"{', '.join(PROFILES)}")
     if not settings:
@@ -748,6 +762,9 @@ def _tasks(path: Path, table: dict) -> dict[str, TaskSettings]:
             except (LiteralError, IndexError, TypeError):
                 raise ProjectError(f"{path}: error: [tasks.{name}] watchdog '{text}' is not a "
                                    "duration (write e.g. \"T#40ms\")") from None
+            if task.watchdog_ns <= 0:
+                raise ProjectError(f"{path}: error: [tasks.{name}] watchdog must be longer "
+                                   f"than zero, not {text!r}")
         sensitivity = settings.get("sensitivity", 1)
         if not _whole(sensitivity) or sensitivity < 1:
             raise ProjectError(f"{path}: error: [tasks.{name}] sensitivity must be a whole "

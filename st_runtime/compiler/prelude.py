@@ -170,16 +170,19 @@ def rt__expt(a: float, b: float) -> float:
 def rt__shift_op(kind: str, width: int, signed: bool):
     """SHL/SHR/ROL/ROR for one bit width (bit strings are unsigned). SHR of a signed
     integer is an arithmetic shift, filling with its sign bit, as CODESYS documents it
-    (SHR(INT#-16, 2) is -4); the others shift the bit pattern of the operand's width."""
+    (SHR(INT#-16, 2) is -4); the others shift the bit pattern of the operand's width. A
+    negative count is read as the PLC reads its bits, unsigned: far beyond the width, so
+    SHL and SHR give 0 (a signed SHR its sign), and ROL and ROR rotate by it MOD the
+    width (ROR(w, -1) is ROL(w, 1))."""
     mask = (1 << width) - 1
     if signed and kind == "SHR":
-        return lambda v, n: v >> n if n < width else (-1 if v < 0 else 0)
+        return lambda v, n: v >> n if 0 <= n < width else (-1 if v < 0 else 0)
 
     def shl(v: int, n: int) -> int:
-        return ((v & mask) << n) & mask if n < width else 0
+        return ((v & mask) << n) & mask if 0 <= n < width else 0
 
     def shr(v: int, n: int) -> int:
-        return (v & mask) >> n if n < width else 0
+        return (v & mask) >> n if 0 <= n < width else 0
 
     def rol(v: int, n: int) -> int:
         n %= width

@@ -193,7 +193,10 @@ class StandardCallsMixin:
             return Code(f"(~{texts[0]})" if signed else f"({texts[0]} ^ {(1 << width) - 1})", width)
         if name in ("SHL", "SHR", "ROL", "ROR"):
             width, signed = int_bits(t)
-            fn = self.helper(f"rt__{name.lower()}{width}", f"rt__shift_op({name!r}, {width}, {signed})")
+            # One helper per operation, width and signedness (SHR of an INT is arithmetic,
+            # of a WORD logical: the two must not share a name).
+            fn = self.helper(f"rt__{name.lower()}{'_s' if signed else ''}{width}",
+                             f"rt__shift_op({name!r}, {width}, {signed})")
             return Code(f"{fn}({texts[0]}, {texts[1]})", width)
         if name in ("LEN", "LEFT", "RIGHT", "MID", "CONCAT", "INSERT", "DELETE", "REPLACE", "FIND"):
             return self._string_call(name, c, [a for a, _ in args], scope)

@@ -32,19 +32,34 @@ def integer_value(text: str) -> int:
     base = 10
     if "#" in body:
         base_text, body = body.split("#", 1)
-        base = int(base_text)
+        base = int(base_text) if len(base_text) <= 2 else 0
         if base not in _DIGITS:
             raise LiteralError(f"base {base} is not one of 2, 8, 10, 16")
     digits = body.replace("_", "").lower()
     if not digits:
-        raise LiteralError(f"'{text}' has no digits")
+        raise LiteralError(f"'{shown_literal(text)}' has no digits")
     allowed = _DIGITS[base]
     bad = next((c for c in digits if c not in allowed), None)
     if bad is not None:
         raise LiteralError(f"digit '{bad}' is not allowed in a base-{base} literal")
     if body.startswith("_") or body.endswith("_") or "__" in body:
-        raise LiteralError(f"'{text}': underscores may only stand between digits")
-    return sign * int(digits, base)
+        raise LiteralError(f"'{shown_literal(text)}': underscores may only stand between digits")
+    significant = digits.lstrip("0")
+    if len(significant) > _MAX_DIGITS:
+        # Far beyond any integer type (ULINT: 20 decimal digits), and beyond what Python
+        # converts from decimal text without a limit raised.
+        raise LiteralError(f"'{shown_literal(text)}' has {len(significant)} digits: beyond the "
+                           "range of every integer type (LINT and ULINT hold up to 20)")
+    return sign * int(significant or "0", base)
+
+
+_MAX_DIGITS = 200
+"""The longest integer literal read (in significant digits); a longer one is E007."""
+
+
+def shown_literal(text: str, limit: int = 40) -> str:
+    """A literal's text for a message: a long one cut in the middle."""
+    return text if len(text) <= limit else f"{text[:20]}...{text[-12:]}"
 
 
 def real_value(text: str) -> float:
@@ -73,16 +88,20 @@ def duration_ns(text: str) -> int:
             continue
         m = _DURATION_PART.match(body_clean, pos)
         if not m:
-            raise LiteralError(f"'{text}': expected a number with a unit d, h, m, s, ms, us or ns "
-                               f"at '{body[pos:]}'")
+            raise LiteralError(f"'{shown_literal(text)}': expected a number with a unit d, h, m, s, ms, "
+                               f"us or ns at '{shown_literal(body[pos:])}'")
         number, unit = m.group(1).replace("_", ""), m.group(2)
+        if len(number.lstrip("0")) > _MAX_DIGITS:
+            raise LiteralError(f"'{shown_literal(text)}': {len(number)} digits is beyond the range "
+                               "of LTIME (about 106,751 days)")
         if seen and order.index(unit) <= order.index(seen[-1]):
-            raise LiteralError(f"'{text}': units must go from largest to smallest, each once")
+            raise LiteralError(f"'{shown_literal(text)}': units must go from largest to smallest, "
+                               "each once")
         seen.append(unit)
         total += Fraction(number) * NS_PER[unit]
         pos = m.end()
     if not seen:
-        raise LiteralError(f"'{text}' has no duration")
+        raise LiteralError(f"'{shown_literal(text)}' has no duration")
     return sign * int(total)
 
 

@@ -8,6 +8,7 @@ Owns the TOML keys, the value kinds and the time literals of a scenario file, an
 
 from __future__ import annotations
 
+import re
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -117,6 +118,9 @@ class Scenario:
         ScenarioError for a plant the project lacks."""
         if not self.plant_parameters:
             return
+        if not project.plants:
+            raise ScenarioError(f"{self.path}: error: [scenario] plant_parameters: the "
+                                f"project {project.path} has no plant")
         if not project.named_plants():
             project.plant["parameters"] = {**project.plant.get("parameters", {}),
                                            **self.plant_parameters}
@@ -130,6 +134,15 @@ class Scenario:
             settings = project.plants[name]
             settings["parameters"] = {**settings.get("parameters", {}), **changes}
 
+    def located_project_error(self, message: str) -> str:
+        """A project's error `message`, put on this scenario's file when it is about the
+        plant parameters this scenario gave (`[scenario] plant_parameters: ...`)."""
+        found = re.search(r": error: \[plant(\.\w+)?\] parameters: ", message)
+        if self.plant_parameters and found:
+            return (f"{self.path}: error: [scenario] plant_parameters: "
+                    f"{message[found.end():]}")
+        return message
+
     def signals(self) -> list[str]:
         """Every signal the expectations need (then the extra `record` ones), once each."""
         names = [e.signal for e in self.expectations if e.signal is not None]
@@ -138,6 +151,10 @@ class Scenario:
 
 
 # ==================================================================== loading
+
+MAX_DURATION_NS = 7 * 86_400 * 10**9
+"""The longest scenario (7 days of virtual time: a week's soak test, hours of host time
+at the winder's pace)."""
 
 _SCENARIO_KEYS = {"name", "duration", "sample", "record", "plant_parameters"}
 _ACTION_KEYS = {"at", "set", "ramp", "force", "unforce", "plant", "parameters", "channel"}
@@ -181,11 +198,17 @@ def load_scenario(path: str | Path) -> Scenario:
     duration = parse_duration(head["duration"], "[scenario]", "duration", fail)
     if duration <= 0:
         raise fail("[scenario]", "duration must be positive")
+    if duration > MAX_DURATION_NS:
+        raise fail("[scenario]", f"duration {duration_text(duration)} is longer than a "
+                   f"scenario may run ({duration_text(MAX_DURATION_NS)} of virtual time)")
     sample = None
     if "sample" in head:
         sample = parse_duration(head["sample"], "[scenario]", "sample", fail)
         if sample <= 0:
             raise fail("[scenario]", "sample must be positive")
+        if sample > duration:
+            raise fail("[scenario]", f"sample = {duration_text(sample)} is longer than the "
+                       f"duration ({duration_text(duration)}): no sample after t = 0")
     record = head.get("record", [])
     if not isinstance(record, list) or not all(isinstance(r, str) for r in record):
         raise fail("[scenario]", "record must be a list of signal names")
@@ -307,7 +330,7 @@ def _expectation(index: int, entry: dict, duration: int, fail: Callable,
                  base: Path) -> Expectation:
     where = f"[[expect]] #{index}"
     kind = entry.get("kind")
-    if kind not in _KIND_KEYS:
+    if not isinstance(kind, str) or kind not in _KIND_KEYS:
         raise fail(where, f"kind {kind!r} is not one of {', '.join(_KIND_KEYS)}"
                    if "kind" in entry else f"kind is required ({', '.join(_KIND_KEYS)})")
     where = f"[[expect]] #{index} ({kind})"

@@ -104,10 +104,7 @@ def prepare_scenario(path: str | Path, project_dir: Optional[str | Path] = None,
                        libraries=project.libraries, target=project.target)
         machine = Machine(program, project.couplings(program))
     except ProjectError as exc:
-        reason = str(exc).partition(": error: [plant] parameters: ")[2]
-        if scenario.plant_parameters and reason:
-            raise ScenarioError(f"{path}: error: [scenario] plant_parameters: {reason}") from None
-        raise ScenarioError(str(exc)) from None
+        raise ScenarioError(scenario.located_project_error(str(exc))) from None
     except LoadError as exc:
         first = exc.diagnostics[0] if exc.diagnostics else None
         raise ScenarioError(f"{path}: error: the project's program does not compile"

@@ -43,7 +43,7 @@ class ExpressionRules:
         value = L.integer_value(e.text)
         if e.type_name is None:
             if not (-(1 << 63) <= value < (1 << 64)):
-                self.err("E007", e.span, f"the integer {value} is too large for any type (LINT/ULINT)")
+                self.err("E007", e.span, f"the integer {L.shown_literal(str(value))} is too large for any type (LINT/ULINT)")
                 return T.ERROR
             return T.IntLiteralType(value)
         t = T.ELEMENTARY.get(e.type_name.upper())
@@ -60,7 +60,7 @@ class ExpressionRules:
     def _real_literal(self, e: A.RealLiteral, ctx: Context, expected: Any) -> T.Type:
         value = L.real_value(e.text)
         if value in (float("inf"), float("-inf")):
-            self.err("E007", e.span, f"{e.text} is too large for LREAL")
+            self.err("E007", e.span, f"{L.shown_literal(e.text)} is too large for LREAL")
             return T.ERROR
         if e.type_name is None:
             return T.REAL_LITERAL
@@ -69,7 +69,7 @@ class ExpressionRules:
             self.err("E007", e.span, f"'{e.type_name}#' cannot prefix a real literal")
             return T.ERROR
         if t is T.REAL and abs(value) >= _REAL_OVERFLOW:
-            self.err("E007", e.span, f"{e.text} is too large for REAL")
+            self.err("E007", e.span, f"{L.shown_literal(e.text)} is too large for REAL")
             return T.ERROR
         return t
 

@@ -1,0 +1,131 @@
+"""Hostile input (issue 23): literals Python cannot read, negative shift counts, and project,
+scenario and parameter files of the wrong shape. Each ends in a located message and a
+non-zero exit (or a defined result), never a traceback or a hang."""
+
+from __future__ import annotations
+
+import shutil
+
+import pytest
+
+from st_runtime.cli import main
+
+from conftest import ROOT
+
+WINDER = ROOT / "programs" / "winder"
+
+
+def run(capsys, *args: str) -> tuple[int, str]:
+    status = main(list(args))
+    captured = capsys.readouterr()
+    text = captured.out + captured.err
+    assert "Traceback" not in text
+    return status, text
+
+
+@pytest.mark.parametrize("literal, message", [
+    ("9" * 4400, "has 4400 digits: beyond the range of every integer type"),
+    ("INT#" + "9" * 4400, "has 4400 digits: beyond the range of every integer type"),
+    ("16#" + "F" * 5000, "has 5000 digits: beyond the range of every integer type"),
+    ("T#" + "9" * 4400 + "ms", "4400 digits is beyond the range of LTIME"),
+    ("9" * 4400 + ".0", "is too large for LREAL"),
+])
+def test_a_literal_of_thousands_of_digits_is_e007(tmp_path, capsys, literal, message):
+    source = tmp_path / "big.st"
+    kind = "TIME" if literal.startswith("T#") else "LREAL" if "." in literal else "LINT"
+    source.write_text(f"PROGRAM P VAR x : {kind}; END_VAR x := {literal}; END_PROGRAM\n")
+    status, text = run(capsys, "check", str(source))
+    assert status == 1 and f"{source}:1:" in text and "error[E007]" in text, text[:500]
+    assert message in text and "..." in text.splitlines()[0]     # the literal cut short
+
+
+def test_leading_zeros_do_not_count_as_digits(tmp_path, capsys):
+    source = tmp_path / "zeros.st"
+    source.write_text("PROGRAM P VAR x : INT; END_VAR x := " + "0" * 4400 + "7; END_PROGRAM\n")
+    status, text = run(capsys, "run", str(source), "--dump-json")
+    assert status == 0 and '"x": 7' in text
+
+
+def project(tmp_path, old: str, new: str):
+    folder = tmp_path / "winder"
+    shutil.copytree(WINDER, folder)
+    toml = folder / "stplc.toml"
+    text = toml.read_text()
+    assert old in text, old
+    toml.write_text(text.replace(old, new, 1))
+    return folder
+
+
+@pytest.mark.parametrize("old, new, message", [
+    ('profile = "paper-plc"', "profile = []", "[cpu] profile '[]' is not one of"),
+    ('signal = "t1"', 'signal = ["t1"]', "[[analog_inputs]] #1: signal must be the name of "
+     "a plant signal"),
+    ("substeps = 1", "substeps = 1000000000000000000000000000000", "[plant] substeps must be "
+     "a whole number from 1 to 10,000"),
+    ('watchdog = "T#50ms"', 'watchdog = "T#0ms"', "[tasks.Control] watchdog must be longer "
+     "than zero"),
+    ("range = [0.0, 2000.0]", "range = [false, 2000.0]", "range must be a pair of numbers"),
+    ("parameters = { brake_model", "parameters = { K_EP = 0.0, brake_model",
+     "winder parameter K_EP must be positive, got 0.0"),
+    ("parameters = { brake_model", "parameters = { K_TM = 0.0, brake_model",
+     "winder parameter K_TM must be positive"),
+    ("parameters = { brake_model", "parameters = { K_EP = inf, brake_model",
+     "winder parameter K_EP must be a finite number, got inf"),
+])
+def test_a_project_file_of_the_wrong_shape_is_located(tmp_path, capsys, old, new, message):
+    folder = project(tmp_path, old, new)
+    status, text = run(capsys, "run", str(folder), "--duration", "100ms")
+    assert status == 1 and f"{folder / 'stplc.toml'}: error: " in text and message in text, text
+
+
+@pytest.mark.parametrize("head, message", [
+    ('duration = "T#1s"\nsample = "T#5s"', "sample = 5s is longer than the duration (1s)"),
+    ('duration = "T#99999999d"', "is longer than a scenario may run (604800s"),
+    ('duration = "T#1s"\nplant_parameters = { K_EP = 0.0 }',
+     "[scenario] plant_parameters: winder parameter K_EP must be positive"),
+])
+def test_a_scenario_of_the_wrong_shape_is_located(tmp_path, capsys, head, message):
+    folder = project(tmp_path, "[project]", "[project]")
+    scenario = folder / "scenarios" / "bad.toml"
+    scenario.write_text(f'[scenario]\n{head}\n[[expect]]\nkind = "no_fault"\n')
+    status, text = run(capsys, "test", str(scenario))
+    assert status == 1 and f"{scenario}: error: " in text and message in text, text
+    # The default scenario of `stplc run` is blamed the same way, not the project file.
+    toml = folder / "stplc.toml"
+    toml.write_text(toml.read_text().replace("scenarios/production_run.toml",
+                                             "scenarios/bad.toml"))
+    status, text = run(capsys, "run", str(folder))
+    assert status == 1 and f"{scenario}: error: " in text and message in text, text
+
+
+def test_an_expectation_kind_that_is_not_a_name_is_located(tmp_path, capsys):
+    folder = project(tmp_path, "[project]", "[project]")
+    scenario = folder / "scenarios" / "kind.toml"
+    scenario.write_text('[scenario]\nduration = "T#1s"\n[[expect]]\nkind = ["within"]\n'
+                        'signal = "plant.t1"\nlow = 0.0\nhigh = 1.0\n')
+    status, text = run(capsys, "test", str(scenario))
+    assert status == 1 and "[[expect]] #1: kind ['within'] is not one of within" in text
+
+
+def test_plant_parameters_for_a_project_without_a_plant_are_located(tmp_path, capsys):
+    folder = tmp_path / "noplant"
+    (folder / "scenarios").mkdir(parents=True)
+    (folder / "p.st").write_text(
+        "PROGRAM P VAR n : INT; END_VAR n := n + 1; END_PROGRAM\n"
+        "CONFIGURATION C RESOURCE R ON PLC TASK T (INTERVAL := T#10ms, PRIORITY := 1);\n"
+        "PROGRAM I WITH T : P; END_RESOURCE END_CONFIGURATION\n")
+    (folder / "stplc.toml").write_text('[project]\nname = "noplant"\n')
+    scenario = folder / "scenarios" / "pp.toml"
+    scenario.write_text('[scenario]\nduration = "T#1s"\nplant_parameters = { k = 1.0 }\n'
+                        '[[expect]]\nkind = "no_fault"\n')
+    status, text = run(capsys, "test", str(folder))
+    assert status == 1 and "[scenario] plant_parameters: the project" in text \
+        and "has no plant" in text
+
+
+@pytest.mark.parametrize("option", ["--trace", "--stats-json"])
+def test_an_empty_output_path_is_a_usage_error(capsys, option):
+    with pytest.raises(SystemExit) as exit_:
+        main(["run", "programs/winder", option, ""])
+    assert exit_.value.code == 2
+    assert f"argument {option}: an empty path names no file" in capsys.readouterr().err
