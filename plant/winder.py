@@ -588,8 +588,14 @@ def steady_state(params: WinderParams, v2: float, t1: float) -> OperatingPoint:
         V  = p/K_EP                              from (8)
 
     Also valid at standstill (v2 = 0), where the brake and the motor hold the tension.
+    ValueError when a gain is 0 (an E/P without supply, a brake or a motor that makes no
+    torque: a fault a scenario may inject, but no machine that holds a tension).
     """
     prm = params
+    dead = [name for name in ("K_EP", "K_TB", "K_TM") if getattr(prm, name) == 0.0]
+    if dead:
+        raise ValueError(f"winder parameter {dead[0]} = 0 leaves the winder no operating "
+                         f"point: it cannot hold {t1:g} N at {v2:g} m/s")
     v1 = v2 * (prm.EA - t1) / (prm.EA - prm.t0)
     n = (prm.B2 * v2 + prm.R2 ** 2 * t1) / (prm.R2 * prm.K_TM)
     p = (prm.R1 ** 2 * t1 - prm.B1 * v1) / (prm.R1 * prm.K_TB)

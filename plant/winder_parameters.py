@@ -67,9 +67,9 @@ class WinderParams:
     static_ratio: float = 1.0    # 1         static / kinetic brake friction, ≥ 1
 
     def __post_init__(self) -> None:
-        # The E/P, brake and motor gains divide in the steady state: none may be 0.
-        positive = ("tau_EP", "K_EP", "K_TB", "K_TM", "R1", "J1", "E", "A", "L", "R2", "J2",
-                    "v2_max")
+        # The gains K_EP, K_TB, K_TM may be 0 (a fault a scenario injects: an E/P without
+        # supply); the project's own set then has no operating point (steady_state).
+        positive = ("tau_EP", "R1", "J1", "E", "A", "L", "R2", "J2", "v2_max")
         for name in PAPER_NUMBERS:
             if not math.isfinite(getattr(self, name)):
                 raise ValueError(f"winder parameter {name} must be a finite number, "

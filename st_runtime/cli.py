@@ -339,19 +339,30 @@ def _run_default_scenario(scenario, machine, watcher=None) -> tuple[int, str, An
                     f"{result.duration_s:g} s of virtual time"), result.fault
 
 
+TASK_TABLE_LEGEND = (
+    "last min max mean p99: scan times; jitter: the latest start after the due time;\n"
+    "ovr: overruns (a scan not done when the next is due); host: mean host time")
+"""The lines under the task table that say what its columns are."""
+
+
 def _task_table(scheduler, realtime: bool) -> str:
-    """The CODESYS-monitor-like summary of every task's scan statistics."""
+    """The CODESYS-monitor-like summary of every task's scan statistics, 80 columns wide
+    for task names of up to 9 characters, with a legend of its columns."""
     clock = ("wall, SCHED_FIFO" if scheduler.fifo else "wall") if realtime else "modelled"
-    head = (f"{'task':<14} {'prio':>4} {'interval':>9} {'cycles':>7} {'last':>9} {'min':>9} "
-            f"{'max':>9} {'mean':>9} {'p99':>9} {'jitter max':>10} {'overruns':>8} "
-            f"{'host mean':>9}")
+    width = max([9] + [len(task.name) for task in scheduler.tasks])
+    head = (f"{'task':<{width}} {'prio':>4} {'period':>6} {'scans':>6} {'last':>6} "
+            f"{'min':>6} {'max':>6} {'mean':>6} {'p99':>6} {'jitter':>6} {'ovr':>3} "
+            f"{'host':>5}")
     lines = [f"task statistics ({clock} times in µs)", head]
     for task in scheduler.tasks:
         s = task.stats.summary()
-        interval = f"{task.interval_ns / 1e6:g}ms" if task.interval_ns else task.kind
-        lines.append(f"{task.name:<14} {task.priority:>4} {interval:>9} {s['cycles']:>7} "
-                     + " ".join(_cell(s[f'exec_{k}_us'], 9) for k in ("last", "min", "max", "mean", "p99"))
-                     + f" {_cell(s['jitter_max_us'], 10)} {s['overruns']:>8} {_cell(s['host_mean_us'], 9)}")
+        period = f"{task.interval_ns / 1e6:g}ms" if task.interval_ns else task.kind
+        lines.append(f"{task.name:<{width}} {task.priority:>4} {period:>6} {s['cycles']:>6} "
+                     + " ".join(_cell(s[f'exec_{k}_us'], 6)
+                                for k in ("last", "min", "max", "mean", "p99"))
+                     + f" {_cell(s['jitter_max_us'], 6)} {s['overruns']:>3} "
+                     f"{_cell(s['host_mean_us'], 5)}")
+    lines.append(TASK_TABLE_LEGEND)
     return "\n".join(lines)
 
 
@@ -376,7 +387,14 @@ def _machine(program, project, args):
 
 
 def _cell(value, width: int) -> str:
-    return f"{'-':>{width}}" if value is None else f"{value:>{width}.1f}"
+    """A time in µs for a column `width` wide: 580.0, 3810 (no decimal from 1000 µs),
+    1235ms (from where µs no longer fit), - when there is none."""
+    if value is None:
+        return f"{'-':>{width}}"
+    text = f"{value:.1f}" if abs(value) < 1000 else f"{value:.0f}"
+    if len(text) > width:
+        text = f"{value / 1000:.0f}ms"
+    return f"{text:>{width}}"
 
 
 def _write_stats(path: str, scheduler, fault=None) -> bool:

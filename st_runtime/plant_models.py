@@ -132,7 +132,10 @@ def winder_plant(settings: Mapping[str, Any]) -> BuiltPlant:
                                            source="[plant] parameters")
         except ValueError as exc:
             raise PlantModelError(str(exc)) from None
-    top = W.steady_state(params, params.v2_max, 800.0)
+    try:
+        top = W.steady_state(params, params.v2_max, 800.0)
+    except ValueError as exc:
+        raise PlantModelError(f"[plant] parameters: {exc}") from None
     return BuiltPlant(W.Winder(params), [(top.states(), top.inputs())], params)
 
 

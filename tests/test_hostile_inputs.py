@@ -66,9 +66,9 @@ def project(tmp_path, old: str, new: str):
      "than zero"),
     ("range = [0.0, 2000.0]", "range = [false, 2000.0]", "range must be a pair of numbers"),
     ("parameters = { brake_model", "parameters = { K_EP = 0.0, brake_model",
-     "winder parameter K_EP must be positive, got 0.0"),
+     "[plant] parameters: winder parameter K_EP = 0 leaves the winder no operating point"),
     ("parameters = { brake_model", "parameters = { K_TM = 0.0, brake_model",
-     "winder parameter K_TM must be positive"),
+     "winder parameter K_TM = 0 leaves the winder no operating point"),
     ("parameters = { brake_model", "parameters = { K_EP = inf, brake_model",
      "winder parameter K_EP must be a finite number, got inf"),
 ])
@@ -82,7 +82,8 @@ def test_a_project_file_of_the_wrong_shape_is_located(tmp_path, capsys, old, new
     ('duration = "T#1s"\nsample = "T#5s"', "sample = 5s is longer than the duration (1s)"),
     ('duration = "T#99999999d"', "is longer than a scenario may run (604800s"),
     ('duration = "T#1s"\nplant_parameters = { K_EP = 0.0 }',
-     "[scenario] plant_parameters: winder parameter K_EP must be positive"),
+     "[scenario] plant_parameters: winder parameter K_EP = 0 leaves the winder no "
+     "operating point"),
 ])
 def test_a_scenario_of_the_wrong_shape_is_located(tmp_path, capsys, head, message):
     folder = project(tmp_path, "[project]", "[project]")

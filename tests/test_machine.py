@@ -85,7 +85,7 @@ def test_the_d_a_holds_between_regulator_writes_and_the_a_d_is_sampled(tmp_path)
     (('estop_when = false', 'estop_when = "no"'), "estop_when must be true or false"),
     (('address = "%IW2"', 'address = "%IW1"'), "%IW1 overlaps %IW0 of [[analog_inputs]] #1"),
     (('signal = "t1"', 'signal = "t1"\nfoo = 1'), "[[analog_inputs]] #1: unknown key 'foo'"),
-    (('range = [0.0, 2000.0]', 'range = "0..2000"'), "range must be a pair [min, max]"),
+    (('range = [0.0, 2000.0]', 'range = "0..2000"'), "range must be a pair of numbers [min, max]"),
     (('signal = "v2"  ', 'delay = 2.5\nsignal = "v2"  '), "delay must be a whole number"),
     (('substeps = 1', 'substeps = true'), "[plant] substeps must be a whole number"),
     (('[tasks.Control]', '[tasks.Nope]'), "[tasks.Nope]: the configuration has no task 'Nope'"),

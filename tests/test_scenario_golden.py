@@ -350,7 +350,9 @@ def test_stplc_run_of_the_winder_runs_its_default_scenario(tmp_path):
                          "(programs/winder/scenarios/production_run.toml): passed, 200 s of "
                          "virtual time")       # last, after the task statistics
     table = lines.index("task statistics (modelled times in µs)")
-    assert [line.split()[0] for line in lines[table + 2:-1]] == ["Interrupt", "Control", "MainTask"]
+    assert [line.split()[0] for line in lines[table + 2:table + 5]] == \
+        ["Interrupt", "Control", "MainTask"]
+    assert lines[table + 5].startswith("last min max mean p99")      # the legend
     from st_runtime.trace import read_trace
     columns = read_trace(str(trace))
     assert columns["time"][-1] == pytest.approx(200.0, abs=0.011)

@@ -412,7 +412,16 @@ def test_stplc_run_prints_the_task_table_and_writes_stats(tmp_path):
                         "--stats-json", str(stats), "--dump-json"], cwd=ROOT,
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
-    assert "T10" in r.stderr and "T50" in r.stderr and "cycles" in r.stderr
+    assert "T10" in r.stderr and "T50" in r.stderr and "scans" in r.stderr
+    table = r.stderr[r.stderr.index("task statistics"):].splitlines()
+    assert table[1].split() == ["task", "prio", "period", "scans", "last", "min", "max",
+                                "mean", "p99", "jitter", "ovr", "host"]
+    # 80 columns wide, the rows under the header's names; a legend says what they are.
+    assert max(map(len, table)) <= 80
+    assert [line.split()[:4] for line in table[2:4]] == [["T10", "1", "10ms", "100"],
+                                                        ["T50", "2", "50ms", "20"]]
+    assert table[4].startswith("last min max mean p99: scan times; jitter:")
+    assert "host: mean host time" in table[5]
     data = json.loads(stats.read_text())
     assert [(t["name"], t["cycles"]) for t in data["tasks"]] == [("T10", 100), ("T50", 20)]
     assert json.loads(r.stdout)["F"]["n"] == 100
