@@ -1,9 +1,11 @@
 """ST unit tests: POUs marked `{attribute 'test'}` run in virtual time, with assertions.
 
 A PROGRAM or FUNCTION_BLOCK carrying `{attribute 'test'}` is a test. Each test gets a
-fresh instance and is scanned every `interval` (10 ms of virtual time by default) until
-it calls `TEST_FINISHED()` or has run `{attribute 'test_cycles' := 'N'}` scans (1 by
-default). The assertions ASSERT_TRUE, ASSERT_FALSE, ASSERT_EQUAL and ASSERT_NEAR record
+fresh instance and is scanned every `interval` (10 ms of virtual time by default, or its
+own `{attribute 'test_period' := 'T#100ms'}`) until it calls `TEST_FINISHED()` or has
+run `{attribute 'test_cycles' := 'N'}` scans (1 by default). A test may call a PROGRAM
+of the code under test and read its variables (`Level(raw := 8192); Level.level`): a
+PROGRAM is one instance for all the tests of a run, as on the PLC. The assertions ASSERT_TRUE, ASSERT_FALSE, ASSERT_EQUAL and ASSERT_NEAR record
 each failure (file:line, expected, actual, message) and let the test run on; a test with
 any failure, or with a run-time fault, is failed. `{attribute 'test_skip'}` (optionally
 with a reason: `{attribute 'test_skip' := 'reason'}`) reports the test as skipped.
@@ -58,6 +60,7 @@ class StTest:
     line: int
     max_cycles: int
     skip: Optional[str] = None   # the reason, when the test is marked test_skip
+    period_ns: Optional[int] = None   # {attribute 'test_period'}: its scan period
 
 
 @dataclass(slots=True)
@@ -110,19 +113,39 @@ def discover(program: Program) -> list[StTest]:
                               f"not '{cycles_text}'")
         skip = attrs.get("test_skip")
         tests.append(StTest(pou.name, pou.span.file, pou.span.line, int(cycles_text),
-                            skip=(skip or "skipped") if "test_skip" in attrs else None))
+                            skip=(skip or "skipped") if "test_skip" in attrs else None,
+                            period_ns=_period(attrs, where)))
     return sorted(tests, key=lambda t: (t.file, t.line))
+
+
+def _period(attrs: dict[str, str], where: str) -> Optional[int]:
+    """`{attribute 'test_period' := 'T#100ms'}`: the test's scan period (None: the
+    runner's); StTestError for one that is not a positive duration."""
+    text = attrs.get("test_period")
+    if text is None:
+        return None
+    from .frontend.literals import LiteralError, duration_ns
+
+    try:
+        period = duration_ns(text if "#" in text else f"T#{text}")
+    except (LiteralError, IndexError):
+        period = 0
+    if period <= 0:
+        raise StTestError(f"{where}: test_period must be a duration longer than zero "
+                          f"(T#100ms), not '{text}'")
+    return period
 
 
 def run_test(program: Program, test: StTest,
              interval_ns: int = DEFAULT_INTERVAL_NS) -> StTestOutcome:
-    """Run one test POU on a fresh instance, from virtual time zero."""
+    """Run one test POU on a fresh instance, from virtual time zero, scanned every
+    `interval_ns` (or the test's own `test_period`)."""
     if test.skip is not None:
         return StTestOutcome(test, "skipped")
     log = program.test_log
     log.reset()
     program.clock.now_ns = 0
-    program.interval_ns = interval_ns
+    program.interval_ns = test.period_ns or interval_ns
     outcome = StTestOutcome(test, "failed")
     started = time.perf_counter()
     try:

@@ -390,3 +390,29 @@ def test_failing_traces_go_to_a_folder_of_the_users_own_by_default(monkeypatch):
 
     monkeypatch.setattr(getpass, "getuser", no_name)
     assert default_artifacts().name == f"stplc-scenarios-{os.getuid()}"
+
+
+def test_a_project_without_a_plant_runs_scenarios_on_its_fastest_task(tmp_path):
+    """No [plant]: samples at the 20 ms task's starts; the scenario sets an input word
+    and checks the program's variable, and a plant action is refused by name."""
+    folder = tmp_path / "noplant"
+    (folder / "scenarios").mkdir(parents=True)
+    (folder / "p.st").write_text(
+        "PROGRAM Scale VAR raw AT %IW0 : INT; level : REAL; END_VAR\n"
+        "level := INT_TO_REAL(raw) * 2.0 / 32767.0; END_PROGRAM\n"
+        "CONFIGURATION C RESOURCE R ON PLC TASK Fast (INTERVAL := T#20ms, PRIORITY := 1);\n"
+        "TASK Slow (INTERVAL := T#100ms, PRIORITY := 2);\n"
+        "PROGRAM Control WITH Fast : Scale; END_RESOURCE END_CONFIGURATION\n")
+    (folder / "stplc.toml").write_text('[project]\nname = "noplant"\n')
+    scenario = folder / "scenarios" / "scale.toml"
+    scenario.write_text('[scenario]\nduration = "T#1s"\n[[action]]\nat = "T#500ms"\n'
+                        'set = { "%IW0" = 8192 }\n[[expect]]\nkind = "within"\n'
+                        'signal = "Control.level"\nlow = 0.4999\nhigh = 0.5001\n'
+                        'from = "T#520ms"\n')
+    result = run_scenario(scenario)
+    assert result.passed, [str(f) for f in result.failures]
+    assert result.times[:3] == [0.0, 0.02, 0.04]          # the fastest task's period
+    scenario.write_text(scenario.read_text().replace('set = { "%IW0" = 8192 }',
+                                                     'plant = { h = 1.0 }'))
+    with pytest.raises(ScenarioError, match="plant: the project has no plant"):
+        run_scenario(scenario)

@@ -392,3 +392,22 @@ ASSERT_EQUAL(5, n + n, 'two and two is not five');]]></ST>
     assert "0 passed, 1 failed" in done.stdout, done.stdout + done.stderr
     assert "two and two is not five" in done.stdout + done.stderr
     assert done.returncode == 1
+
+
+def test_a_test_drives_a_program_of_the_code_under_test_at_its_own_period():
+    """tests/st_program: a test calls a PROGRAM and reads its variables; a test's
+    `test_period` sets its scan period (the 2 s guard ends on the 21st 100 ms scan, where
+    10 ms scans would still be pumping)."""
+    outcomes = by_name(run_files([str(ROOT / "tests" / "st_program" / "test_program_under_test.st")]))
+    assert {name: o.status for name, o in outcomes.items()} == \
+        {"TestProgramScalesItsInput": "passed", "TestProgramGuardAtItsOwnPeriod": "passed"}
+    assert outcomes["TestProgramGuardAtItsOwnPeriod"].cycles == 21
+
+
+def test_a_test_period_that_is_no_duration_is_named(tmp_path):
+    source = tmp_path / "t.st"
+    source.write_text("{attribute 'test'}\n{attribute 'test_period' := 'soon'}\n"
+                      "PROGRAM TestX ASSERT_TRUE(TRUE, 'x'); END_PROGRAM\n")
+    with pytest.raises(StTestError, match="test TestX: test_period must be a duration "
+                                          "longer than zero \\(T#100ms\\), not 'soon'"):
+        run_files([str(source)])
