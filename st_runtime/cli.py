@@ -536,12 +536,20 @@ def _cmd_new(args: argparse.Namespace) -> int:
 
 
 def _cmd_plot(args: argparse.Namespace) -> int:
-    from .plot import PlotError, TraceError, plot_trace
+    from .plot import PlotError, TraceError, plot_trace, project_units
+    from .project import find_project
 
     try:
+        units = None
+        if args.project is not None:
+            project_file = find_project(args.project)
+            if project_file is None:
+                raise PlotError(f"--project: no stplc.toml in {args.project}")
+            units = project_units(project_file)
         strips = plot_trace(args.trace, args.output, args.signals,
                             None if args.start is None else args.start / 1e9,
-                            None if args.end is None else args.end / 1e9, args.title)
+                            None if args.end is None else args.end / 1e9, args.title,
+                            units)
     except (PlotError, TraceError) as exc:
         text = str(exc)
         print(text if text.startswith(args.trace) else f"stplc: error: {text}", file=sys.stderr)

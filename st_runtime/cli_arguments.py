@@ -89,6 +89,9 @@ def build_parser(handlers: Mapping[str, Callable[[argparse.Namespace], int]]
     plot.add_argument("--to", dest="end", type=duration, metavar="TIME",
                       help="end of the window")
     plot.add_argument("--title", help="the figure's title (default: the trace's path)")
+    plot.add_argument("--project", metavar="DIR",
+                      help="the project the trace is of: its [hmi.units], plant units and "
+                           "channels label the --signals strips")
     plot.set_defaults(handler=handlers["plot"])
 
     new = sub.add_parser("new", help="write a starter project that checks, runs and passes",

@@ -103,3 +103,42 @@ def test_an_inverted_time_window_is_said_to_be_inverted(tmp_path):
     trace.write_text("time,plant.t1\n0.0,1.0\n")
     with pytest.raises(PlotError, match="inverted"):
         plot_trace(str(trace), str(tmp_path / "t.png"), start=3.0, end=1.0)
+
+
+def test_a_projects_units_label_the_chosen_strips():
+    """programs/tank: the plant's units (plant.h in m), [hmi.units], a channel's
+    engineering value in its signal's unit, raw words in counts."""
+    from st_runtime.plot import project_units, unit_of
+
+    units = project_units(ROOT / "programs" / "tank" / "stplc.toml")
+    assert units["plant.h"] == "m" and units["plant.flow_in"] == "m3/h"
+    assert units["GLOBALS.hmiLevelSetpoint"] == "m"
+    columns = {"time": [0.0], "plant.h": [1.0], "GLOBALS.hmiLevelSetpoint": [1.2],
+               "plant.pump_speed": [50.0], "%IW0": [100.0]}
+    strips = strips_for(columns, ["plant.h+GLOBALS.hmiLevelSetpoint", "plant.pump_speed",
+                                  "%IW0", "plant.h+plant.pump_speed"], units)
+    assert [(title, unit) for title, unit, _, _ in strips] == [
+        ("plant.h + hmiLevelSetpoint", "m"), ("plant.pump_speed", "%"), ("%IW0", "counts"),
+        ("plant.h + plant.pump_speed", "")]            # no common unit: none shown
+    assert unit_of("Control.level", units) == ""
+
+
+def test_whole_number_signals_are_steps_and_shared_lines_stay_visible(trace, tmp_path,
+                                                                     monkeypatch):
+    """Regulator.out (0/1) is drawn as steps; of two lines in a strip the first is wider
+    and the second dashed, so one lying on the other still shows."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    kept = []
+    monkeypatch.setattr(plt, "close", kept.append)
+    plot_trace(str(trace), str(tmp_path / "f.png"), ["Regulator.out", "plant.v2+plant.v2ref"])
+    (figure,) = kept
+    steps, speeds = figure.axes
+    assert steps.lines[0].get_drawstyle() == "steps-post"
+    first, second = speeds.lines
+    assert first.get_drawstyle() == "default"
+    assert first.get_linewidth() > second.get_linewidth()
+    assert (first.get_linestyle(), second.get_linestyle()) == ("-", "--")
+    assert [line.get_label() for line in speeds.lines] == ["plant.v2", "plant.v2ref"]
