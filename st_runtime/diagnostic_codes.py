@@ -922,8 +922,11 @@ _DOCS: tuple[CodeDoc, ...] = (
         FUNCTION or METHOD, a call that stores outputs (=>) or VAR_IN_OUT arguments in
         the middle of an expression, a UNION member of STRUCT, UNION, FB or pointer
         type (union members can be elementary, enums, strings and arrays of those), or a
-        STRUCT and a UNION extending one another. Rewrite it as the example shows; the
-        message says which construct it is.
+        STRUCT and a UNION extending one another. Also a statement nested deeper than
+        the engine compiles: long sums and products (a thousand terms) are fine, but about 200
+        nested parentheses (ABS(ABS(...)), NOT NOT ..., a[a[...]]) or 100 nested blocks
+        (IF inside IF) are Python's own limits, and 2,000 levels stplc's. Rewrite it as
+        the example shows; the message says which construct it is.
         """, """
         x := Scale(raw, lo => low) * 2.0;     (* outputs stored inside an expression *)
         """, """

@@ -41,6 +41,7 @@ from .frontend.xml_layout import XmlError
 from .libraries import library_units, select as select_libraries, sources as library_sources
 from .libraries import namespaces as library_namespaces, service_stubs as library_service_stubs
 from .libraries.tcunit_source import without_tcunit_source
+from .nesting import deep_recursion, deepest, too_deep_message
 from .semantics.checker import CheckedProgram, check
 from .semantics.types import find_target, target_scope
 from .source import SourceError, SourceFile, Span, read_source
@@ -309,10 +310,15 @@ def load_program(targets: Iterable[str], defines: Optional[Defines] = None, *,
         units = library_units(folders, units) + units
     service = library_service_stubs(folders)
     if units:
-        with target_scope(target_kind):
-            program, check_diags = check(units, strict=strict,
-                                         namespaces=library_namespaces(
-                                             references, {**library_files, **stubs}))
+        with target_scope(target_kind), deep_recursion():
+            try:
+                program, check_diags = check(units, strict=strict,
+                                             namespaces=library_namespaces(
+                                                 references, {**library_files, **stubs}))
+            except RecursionError:
+                depth, where = deepest(units)
+                result.diagnostics.append(error("E090", where, too_deep_message(depth)))
+                return result
         result.diagnostics.extend(check_diags)
         if not result.errors:
             result.program = program

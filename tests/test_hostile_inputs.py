@@ -130,3 +130,32 @@ def test_an_empty_output_path_is_a_usage_error(capsys, option):
         main(["run", "programs/winder", option, ""])
     assert exit_.value.code == 2
     assert f"argument {option}: an empty path names no file" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("body, dump", [
+    # 300 terms of 200 in INT: 60,000 wraps to 60,000 - 65,536 (each step wraps alike).
+    ("x := " + " + ".join(["y"] * 300) + ";", '"x": -5536'),
+    ("x := " + " + ".join(["1"] * 1000) + ";", '"x": 1000'),
+    # 200 - 249·200 + 1,200 = -48,400: beyond INT, wrapped by +65,536.
+    ("x := " + " - ".join(["y"] * 250) + " + y * 2 * 3;", '"x": 17136'),
+])
+def test_sums_of_thousands_of_terms_compile_and_wrap(tmp_path, capsys, body, dump):
+    source = tmp_path / "sum.st"
+    source.write_text(f"PROGRAM P VAR x : INT; y : INT := 200; END_VAR {body} END_PROGRAM\n")
+    status, text = run(capsys, "run", str(source), "--dump-json")
+    assert status == 0 and dump in text, text[:300]
+
+
+@pytest.mark.parametrize("body, column", [
+    ("x := " + "ABS(" * 500 + "x" + ")" * 500 + ";", 42),      # the statement
+    ("b := " + "NOT " * 500 + "TRUE;", 42),
+    ("IF x = 0 THEN " * 150 + "x := 1;" + " END_IF;" * 150, None),
+    ("x := " + "ABS(" * 3000 + "x" + ")" * 3000 + ";", None),
+])
+def test_nesting_beyond_the_limits_is_a_located_e090(tmp_path, capsys, body, column):
+    source = tmp_path / "deep.st"
+    source.write_text(f"PROGRAM P VAR x : INT; b : BOOL; END_VAR {body} END_PROGRAM\n")
+    status, text = run(capsys, "run", str(source))
+    assert status == 1 and "nest" in text, text[:300]
+    (located,) = [line for line in text.splitlines() if "error[E090]" in line]
+    assert located.startswith(f"{source}:1:" + (f"{column}:" if column else ""))

@@ -77,6 +77,9 @@ class Code:
     strlen: Optional[int] = None   # the longest a STRING value can be, when known
     nonneg: bool = False           # the integer value is known to be >= 0
     single: bool = False           # a value a REAL holds exactly: a REAL store keeps it as is
+    # "+" when the text is `(a + b)` or `(a - b)` as generated, "*" for `(a * b)`: a chain
+    # of the same level on its left needs no parentheses of its own.
+    level: str = ""
 
 
 @dataclass

@@ -238,7 +238,8 @@ class ExpressionsMixin:
             return Code(f"rt__real_to_int({left.text} * {right.text})", magnitude_bits(t))
         pyop = {"+": "+", "-": "-", "*": "*"}[op]
         bits = left.bits + right.bits if op == "*" else max(left.bits, right.bits) + 1
-        return self._register(Code(f"({left.text} {pyop} {right.text})", bits), t)
+        return self._register(Code(f"({_ungrouped(left, op)} {pyop} {right.text})", bits,
+                                   level=_level(op)), t)
 
     def _real_operation(self, op: str, left: Code, right: Code, single: bool) -> Code:
         """A REAL or LREAL + - * / or **. Python computes in double; a REAL operation's
@@ -317,16 +318,19 @@ class ExpressionsMixin:
             left = self._exact(left)
         if right.pending is not None and right.pending != (width, signed):
             right = self._exact(right)
-        text = f"({left.text} {e.op} {right.text})"
+        # `a + b + c` as Python reads it, not `((a + b) + c)`: a sum of hundreds of terms
+        # (FBD editors write them) stays within Python's 200 nested parentheses.
+        text = f"({_ungrouped(left, e.op)} {e.op} {right.text})"
+        level = _level(e.op)
         limit = width - 1 if signed else width
         if left.pending or right.pending:
-            return Code(text, limit + 1, pending=(width, signed))
+            return Code(text, limit + 1, pending=(width, signed), level=level)
         bits = left.bits + right.bits if e.op == "*" else max(left.bits, right.bits) + 1
         nonneg = e.op != "-" and left.nonneg and right.nonneg
         if bits <= limit and (signed or nonneg):
-            return Code(text, bits, nonneg=nonneg)
+            return Code(text, bits, nonneg=nonneg, level=level)
         # Overflow is possible, or a negative result in an unsigned register.
-        return Code(text, limit + 1, pending=(width, signed))
+        return Code(text, limit + 1, pending=(width, signed), level=level)
 
     def _register_of(self, t: T.Type) -> tuple[int, bool]:
         """(width, signed) of the register an operation of type `t` computes in: at least
@@ -346,3 +350,17 @@ class ExpressionsMixin:
         if code.bits <= limit:
             return code
         return Code(wrap_text(code.text, width, signed), limit)
+
+
+def _level(op: str) -> str:
+    """The precedence level of an integer operator: "+" for + and -, "*" for *."""
+    return "+" if op in ("+", "-") else "*" if op == "*" else ""
+
+
+def _ungrouped(code: Code, op: str) -> str:
+    """The text of `code` for the left of `op`: without its parentheses when it is a
+    generated group of the same level (`(a + b)` on the left of `- c`), so that a sum of
+    thousands of terms stays within Python's 200 nested parentheses."""
+    if code.level and code.level == _level(op):
+        return code.text[1:-1]
+    return code.text

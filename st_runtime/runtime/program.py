@@ -37,6 +37,7 @@ from . import clock as _clock
 from .cost import PROFILES, CostProfile
 from .dump import dump_instance, dump_value
 from .values import to_real
+from ..nesting import deep_recursion, deepest, generated_code_limit, too_deep_message
 from .fault_context import call_path
 from .faults import PlcFault, StubFault, WatchdogFault
 from .tcunit import TcUnitRun
@@ -695,9 +696,21 @@ def load(targets: Iterable[str], watchdog_s: Optional[float] = DEFAULT_WATCHDOG_
     profile = profile or PROFILES["default"]
     quiet = unpreemptible_pous(result.program) if timing is not None else frozenset()
     try:
-        module = generate(result.program, timing=timing, profile=profile, unpreemptible=quiet)
+        with deep_recursion():
+            module = generate(result.program, timing=timing, profile=profile,
+                              unpreemptible=quiet)
+            _compiled(module.source)
     except CompileError as exc:
         result.diagnostics.append(error("E090", exc.span, exc.message))
+        raise LoadError(result) from None
+    except RecursionError:
+        depth, where = deepest(list(result.program.units))
+        result.diagnostics.append(error("E090", where, too_deep_message(depth)))
+        raise LoadError(result) from None
+    except SyntaxError as exc:         # past one of Python's own limits (IndentationError)
+        spans = [s for s in module.line_spans[:exc.lineno or 0] if s is not None]
+        where = spans[-1] if spans else next(iter(result.program.units)).items[0].span
+        result.diagnostics.append(error("E090", where, generated_code_limit(exc)))
         raise LoadError(result) from None
     try:
         return Program(result.program, module, result.sources, watchdog_s, profile, timing)
