@@ -441,6 +441,28 @@ _DOCS: tuple[CodeDoc, ...] = (
             running := TRUE;
         END_PROGRAM
         """),
+    _doc("E018", "a variable larger than the PLC's data memory", """
+        A PLC gives its application a data memory of a few hundred megabytes at most, and
+        stplc, like the PLC, makes every variable before the first scan: an array of
+        billions of elements would take the host's memory instead of running. One
+        variable may take up to 1 GiB on the x64 target and 256 MiB on x86 and arm32
+        ([project] target); the size is the one SIZEOF gives, padding included. Make the
+        array smaller, or keep the data outside the PLC program.
+        """, """
+        PROGRAM PRG_Logger
+        VAR
+            samples : ARRAY[0..2147483647] OF INT;   (* 4 GiB *)
+        END_VAR
+            samples[0] := 1;
+        END_PROGRAM
+        """, """
+        PROGRAM PRG_Logger
+        VAR
+            samples : ARRAY[0..99999] OF INT;        (* 200 kB: a ring buffer *)
+        END_VAR
+            samples[0] := 1;
+        END_PROGRAM
+        """),
     _doc("E020", "type mismatch in assignment", """
         The value on the right of ':=' (or an initial value) has a type that cannot be
         stored in the variable on the left at all: a STRING in a number, a TIME in a DINT,

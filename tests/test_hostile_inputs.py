@@ -159,3 +159,18 @@ def test_nesting_beyond_the_limits_is_a_located_e090(tmp_path, capsys, body, col
     assert status == 1 and "nest" in text, text[:300]
     (located,) = [line for line in text.splitlines() if "error[E090]" in line]
     assert located.startswith(f"{source}:1:" + (f"{column}:" if column else ""))
+
+
+@pytest.mark.parametrize("declaration, target, size", [
+    ("a : ARRAY[0..2147483647] OF INT;", "x64", "4,294,967,296"),
+    ("a : ARRAY[1..16#FFFFFFFFFFFFFFFF] OF BOOL;", "x64", "18,446,744,073,709,551,615"),
+    ("a : ARRAY[0..99999999] OF LREAL;", "x86", "800,000,000"),       # fine on x64
+])
+def test_a_variable_larger_than_the_targets_memory_is_e018(tmp_path, capsys, declaration,
+                                                           target, size):
+    source = tmp_path / "big.st"
+    source.write_text(f"PROGRAM P VAR {declaration} END_VAR a[1] := a[1]; END_PROGRAM\n")
+    status, text = run(capsys, "check", "--target", target, str(source))
+    assert status == 1 and f"{source}:1:19: error[E018]:" in text and size in text, text
+    if target == "x86":
+        assert run(capsys, "check", str(source))[0] == 0       # x64: 1 GiB per variable

@@ -100,17 +100,20 @@ class Target:
     with addresses of `pointer_bytes` bytes (pointers, references, interface
     references, an FB instance's table pointer; the width of __XWORD, __UXINT, __XINT,
     PVOID and of `p - q`), and `pack` the alignment of the elementary types larger than
-    it (semantics/layout.py; docs/semantics.md, "Sizes and alignment")."""
+    it (semantics/layout.py; docs/semantics.md, "Sizes and alignment"). `data_bytes` is
+    the most one variable may occupy (E018): more than a PLC of the kind gives its
+    application's data."""
 
     name: str
     pointer_bytes: int
     pack: int
+    data_bytes: int = 1 << 30
 
 
 # x64 is TwinCAT 3 / CODESYS on 64-bit; x86 and arm32 are the 32-bit targets, which
 # TwinCAT 3 aligns to 8 bytes as well (Beckhoff, "Alignment").
 TARGETS: dict[str, Target] = {t.name: t for t in (
-    Target("x64", 8, 8), Target("x86", 4, 8), Target("arm32", 4, 8))}
+    Target("x64", 8, 8), Target("x86", 4, 8, 256 << 20), Target("arm32", 4, 8, 256 << 20))}
 DEFAULT_TARGET = TARGETS["x64"]
 _current_target: ContextVar[Target] = ContextVar("stplc_target", default=DEFAULT_TARGET)
 

@@ -15,6 +15,8 @@ from ...diagnostics import warning
 from ...source import Span
 from ...frontend import ast as A
 from .. import types as T
+from ..layout import size_of
+from ..types import current_target
 from ..index import (PouSymbol, VarSymbol, bind_fb_init_arguments, did_you_mean,
                      fb_init_arguments, fb_init_parameters, is_direct_address)
 from .context import Context, GLOBAL_POU
@@ -84,6 +86,7 @@ class DeclarationRules:
             if isinstance(decl.type, A.ArrayType) and decl.type.element_arguments:
                 self._check_element_arguments(decl.type, sym.type, ctx)
             self._check_variable_length(decl, sym.type, block.section)
+            self._check_data_size(decl, sym.type, block.section)
             if decl.init is not None:
                 self._initializer(sym.type, decl.init, ctx)
             elif block.constant and block.section not in ("VAR_EXTERNAL", "VAR_IN_OUT",
@@ -124,6 +127,26 @@ class DeclarationRules:
                          "passed to a VAR_IN_OUT can have `*` bounds, not its element type")
                 return
             element = element.element
+
+    def _check_data_size(self, decl: A.VarDecl, t: T.Type, section: str) -> None:
+        """A variable larger than the target's data memory (E018): an array of billions
+        of elements would take the PLC's memory (and the host's) before the first scan.
+        A VAR_IN_OUT or VAR_EXTERNAL is the caller's or the global's, counted there."""
+        if section in ("VAR_IN_OUT", "VAR_EXTERNAL") or t is T.ERROR or \
+                variable_length(T.strip(t)):
+            return
+        limit = current_target().data_bytes
+        if not isinstance(T.strip(t), (T.ArrayType, T.StructType, T.PouInstanceType)):
+            return          # an elementary value or a string: far below any limit
+        try:
+            size = size_of(t)
+        except (ValueError, KeyError, TypeError, OverflowError):
+            return
+        if size > limit:
+            self.err("E018", decl.type.span, f"'{decl.name}' is {t}: {size:,} bytes, more "
+                     f"than the {current_target().name} target gives one variable "
+                     f"({limit:,} bytes)", "a PLC has a memory size: make the array smaller "
+                     "(or choose the target with [project] target)")
 
     def _check_location(self, decl: A.VarDecl, t: T.Type) -> None:
         loc = decl.location
@@ -367,3 +390,4 @@ def _works_unnamed(t: T.Type) -> bool:
             return True
         pou = pou.base
     return False
+
