@@ -9,8 +9,6 @@ import sys
 from typing import Any, Optional, Sequence
 
 from .cli_arguments import build_parser
-from .cli_arguments import duration as _duration          # noqa: F401 (tests use it)
-from .cli_arguments import task_watchdog as _task_watchdog  # noqa: F401
 from .diagnostics import render_all
 
 

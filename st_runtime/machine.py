@@ -271,13 +271,12 @@ class Machine:
 
     def _reader(self, name: str) -> Callable[[], Any]:
         if name.startswith("plant."):
-            known = sorted(self._column(runner, s) for runner in self.runners
-                           for s in runner.signals())
             try:
                 runner, signal = self.plant_signal(name[len("plant."):])
             except ValueError:
                 runner, signal = None, ""
             if runner is None or signal not in runner.signals():
+                known = sorted(self._column(r, s) for r in self.runners for s in r.signals())
                 raise TraceError(f"trace column '{name}': the plant has no signal "
                                  f"'{name[len('plant.'):]}' (signals: "
                                  f"{', '.join(known) or 'none, no plant'})")

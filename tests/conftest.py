@@ -37,6 +37,21 @@ def pytest_unconfigure(config):
         shutil.rmtree(_PYCACHE.pop(), ignore_errors=True)
 
 
+def fmu_builder():
+    """tests/fmu/build.py, the builder of the test suite's tank FMUs, imported by path
+    (tests/ is no package) once per session."""
+    import importlib.util
+    import sys
+
+    if "tank_fmu_build" not in sys.modules:
+        spec = importlib.util.spec_from_file_location("tank_fmu_build",
+                                                      ROOT / "tests" / "fmu" / "build.py")
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[spec.name] = module      # dataclasses look their module up
+        spec.loader.exec_module(module)
+    return sys.modules["tank_fmu_build"]
+
+
 def copy_winder_without_scenarios(target: Path) -> Path:
     """A copy of programs/winder at `target` with an empty scenarios/ directory and no
     default scenario (nor the paper-method configuration, whose scenario lives there)."""

@@ -23,7 +23,7 @@ from typing import Optional
 
 import pytest
 
-from st_runtime.cli import _duration, _task_watchdog
+from st_runtime.cli_arguments import duration as _duration, task_watchdog as _task_watchdog
 from st_runtime.frontend.conditional import define_from_text
 from st_runtime.runtime.faults import PlcFault
 from st_runtime.runtime.program import load

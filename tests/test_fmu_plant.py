@@ -12,10 +12,8 @@ ranges, the directional derivatives in the step check, scenarios' `parameters` a
 
 from __future__ import annotations
 
-import importlib.util
 import math
 import shutil
-import sys
 from pathlib import Path
 
 import pytest
@@ -30,20 +28,13 @@ from st_runtime.project import ProjectError, load_project
 from st_runtime.runtime.program import load
 from st_runtime.trace import read_csv
 
+from conftest import fmu_builder
+
 ROOT = Path(__file__).resolve().parents[1]
 EQUATIONS = ROOT / "tests" / "equations_plant"
 
 
-def _builder():
-    """tests/fmu/build.py, imported by path (tests/ is no package)."""
-    spec = importlib.util.spec_from_file_location("tank_fmu_build", ROOT / "tests/fmu/build.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module      # dataclasses look their module up
-    spec.loader.exec_module(module)
-    return module
-
-
-BUILD = _builder()
+BUILD = fmu_builder()
 
 
 @pytest.fixture(scope="module")

@@ -4,9 +4,7 @@ tank FMU of tests/fmu, built here); mistakes exit 1."""
 
 from __future__ import annotations
 
-import importlib.util
 import os
-import sys
 from pathlib import Path
 
 import pytest
@@ -15,7 +13,7 @@ from st_runtime.cli import main
 from st_runtime.starter import StarterError, write_starter
 from st_runtime.trace import read_csv
 
-ROOT = Path(__file__).resolve().parents[1]
+from conftest import fmu_builder
 
 
 def test_the_starter_checks_runs_and_passes(tmp_path: Path, capsys, monkeypatch) -> None:
@@ -49,20 +47,11 @@ def test_mistakes_exit_1_with_a_message(tmp_path: Path, capsys, monkeypatch) -> 
     assert "a project's name is" in capsys.readouterr().err
 
 
-def _fmu_builder():
-    """tests/fmu/build.py, imported by path (tests/ is no package)."""
-    spec = importlib.util.spec_from_file_location("tank_fmu_build", ROOT / "tests/fmu/build.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module      # dataclasses look their module up
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.fixture(scope="module")
 def tank_fmus(tmp_path_factory) -> dict[str, Path]:
     """The tank FMU: FMI 2.0 with both kinds (the starter runs its co-simulation) and
     FMI 3.0 with model exchange only."""
-    build = _fmu_builder()
+    build = fmu_builder()
     if build.find_compiler() is None:
         pytest.skip("no C compiler (cc, gcc or $CC) to build the test FMU")
     folder = tmp_path_factory.mktemp("fmus")

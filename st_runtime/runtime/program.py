@@ -294,7 +294,8 @@ class Program:
             raise
         finally:
             watchdog.started = None
-        watchdog.check_expired()
+        if watchdog.expired:       # an attribute read per scan, not a call
+            watchdog.check_expired()
         self.cycles += 1
         self.clock.now_ns += self.interval_ns
 
@@ -434,7 +435,7 @@ class Program:
             finally:
                 if outermost:
                     watchdog.started = None
-            if outermost:
+            if outermost and watchdog.expired:     # an attribute read per scan
                 watchdog.check_expired()
 
         return scan
@@ -565,7 +566,7 @@ class Watchdog:
         self.limit_s = limit_s
         self.started: Optional[float] = None   # monotonic start of the running scan
         self.expired = False    # a tick found the scan too long outside the ST code
-        self._tracing = False   # a line trace waits for the ST code to fault it
+        self._traced: Any = None   # the ST frame whose line trace waits to fault it
         self._previous_trace: Any = None
         self.armed = False
         self.depth = 0
@@ -595,6 +596,7 @@ class Watchdog:
         if started is None or time.monotonic() - started <= self.limit_s:
             return
         if frame is not None and frame.f_code.co_filename == GENERATED_FILE:
+            self._stop_tracing()    # a trace an earlier tick set must not fault again
             self.started = None
             self.expired = False
             raise self.fault()
@@ -605,8 +607,8 @@ class Watchdog:
         below = frame
         while below is not None and below.f_code.co_filename != GENERATED_FILE:
             below = below.f_back
-        if below is not None and not self._tracing:
-            self._tracing = True
+        if below is not None and self._traced is None:
+            self._traced = below
             self._previous_trace = sys.gettrace()     # a debugger's or coverage's, kept
             sys.settrace(self._previous_trace or _no_trace)
             below.f_trace_lines = True
@@ -616,21 +618,23 @@ class Watchdog:
         """The line trace of the ST frame a tick found below other code: the fault,
         raised in the ST code at its next line."""
         self._stop_tracing()
-        frame.f_trace = None
         self.started = None
         self.expired = False
         raise self.fault()
 
     def _stop_tracing(self) -> None:
-        if self._tracing:
+        """End the line trace of the waiting ST frame, if there is one."""
+        if self._traced is not None:
+            self._traced.f_trace = None
+            self._traced = None
             sys.settrace(self._previous_trace)
-            self._tracing = False
 
     def check_expired(self) -> None:
         """Raise the fault of a scan that a tick found too long outside the ST code and
-        that ended before a later tick found it in the ST code."""
-        self._stop_tracing()
+        that ended before a later tick found it in the ST code (its line trace, if one
+        was set, goes with it)."""
         if self.expired:
+            self._stop_tracing()
             self.expired = False
             raise self.fault()
 
