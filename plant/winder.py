@@ -132,6 +132,25 @@ below zero into t1 = −slack·EA/L, slack = 0.0. So t1 ≥ 0 at every step end,
 t1 stays > 0 the slack web is the elastic one to the last bit. (Switching at step ends
 alone, the stages feeling no tension until the step after the take-up, placed each
 snap a step late: 4.7 kN off a 46 kN snap at 10 ms against 45 N this way.)
+
+Windup holding brake, `windup_brake = True` (a drive's motor holding brake, not in the
+paper): one more input, brake2, the PLC's brake output (1 releases the brake; 0, or a PLC
+in STOP, closes it: a holding brake is closed when de-energised; released at brake2 ≥
+0.5). Released, the windup is (11)-(12) to the last bit. Closed, the drive is off (OFF1:
+brake closed, pulses off, no motor torque) and the brake's torque T2_hold at the drum
+opposes motion; the only other load is the web torque R2·t1 (the slack web's max(q, 0)):
+
+    turning, v2 ≠ 0:  (12b) dv2/dt = −(B2/J2)·v2 − (R2²/J2)·t1 − sgn(v2)·(R2/J2)·T2_hold
+    at rest,  v2 = 0:  stick (dv2/dt = 0, the brake holding −R2·t1)
+                       while |R2·t1| ≤ T2_hold, else slip toward −sgn(t1)
+    (11b) n = R2·t1/K_TM (0 if K_TM = 0): the drive presets its speed integral to the
+          current that holds the present web torque at standstill (the load-torque preset
+          for a bumpless brake release); dn/dt = 0 within a step, n is set at its ends.
+
+At the release the motor takes the load over with no jolt: at rest with v2ref = 0,
+(12) is (R2/J2)·(K_TM·n − R2·t1) = 0. Integrated as the friction brake is: `begin_step`
+reads brake2 and, if closed, decides stick or slip from the state and presets n;
+`end_step` stops at exactly 0.0 a windup that slipped through zero and presets n again.
 """
 
 from __future__ import annotations
@@ -147,6 +166,11 @@ from plant.winder_parameters import (BRAKE_MODELS, DEFAULT_PARAMS_PATH,  # noqa:
                                      FIELD_KINDS, J1_TOLERANCE, PAPER_NUMBERS,
                                      ROLL_GEOMETRY, WEB_MODELS, WinderParams, load_params,
                                      params_from_mapping, params_mapping)
+
+
+BRAKE2_RELEASED = 0.5
+"""The input brake2 at and above which the windup brake is released (a PLC's digital
+output gives 1.0 or 0.0)."""
 
 
 def span_tension_rate(t1, v1, v2, L, EA, t0):
@@ -212,6 +236,24 @@ def build_down_pressure(params: WinderParams, R1: float, v1: float, t1: float) -
     return (R1 * t1 - prm.B1 * v1 / R1 - spin_up) / prm.K_TB
 
 
+def windup_brake_slip(v2: float, t1: float, R2: float, T2_hold: float) -> float:
+    """The closed windup brake's mode for a step that starts at (v2, t1).
+
+    Returns +1.0 (slipping forward), −1.0 (slipping backward) or 0.0 (stuck). A turning
+    windup slips in its direction of motion; one at rest (v2 exactly 0.0) sticks while
+    the web torque R2·t1 is within T2_hold, and otherwise slips the way the web pulls
+    (backwards under tension).
+    """
+    if v2 > 0.0:
+        return 1.0
+    if v2 < 0.0:
+        return -1.0
+    web_torque = R2 * t1
+    if abs(web_torque) <= T2_hold:
+        return 0.0
+    return -1.0 if web_torque > 0.0 else 1.0
+
+
 def friction_slip(v1: float, t1: float, p: float, R1: float, K_TB: float,
                   static_ratio: float) -> float:
     """The friction brake's mode for a step that starts at (v1, t1, p, R1).
@@ -254,11 +296,16 @@ class WinderCoefficients:
     r2sq_over_j2: float    # R2²/J2        m/(N·s²)
     r2ktm_over_j2: float   # R2·K_TM/J2    m/(A·s²)
     compliance: float      # L/(E·A)       m/N
+    r2hold_over_j2: float  # R2·T2_hold/J2 m/s²  (0.0 without the windup brake)
+    r2_over_ktm: float     # R2/K_TM       A/N   (0.0 for a motor without torque)
 
     @classmethod
     def of(cls, prm: WinderParams) -> WinderCoefficients:
         """The coefficients of one parameter set."""
-        return cls(kep_over_tau=prm.K_EP / prm.tau_EP, inv_tau=1.0 / prm.tau_EP,
+        hold = prm.T2_hold or 0.0
+        return cls(r2hold_over_j2=prm.R2 * hold / prm.J2,
+                   r2_over_ktm=prm.R2 / prm.K_TM if prm.K_TM else 0.0,
+                   kep_over_tau=prm.K_EP / prm.tau_EP, inv_tau=1.0 / prm.tau_EP,
                    b1_over_j1=prm.B1 / prm.J1, r1sq_over_j1=prm.R1 ** 2 / prm.J1,
                    r1ktb_over_j1=prm.R1 / prm.J1 * prm.K_TB, L=prm.L, EA=prm.EA, t0=prm.t0,
                    K_I=prm.K_I, K_P=prm.K_P, b2_over_j2=prm.B2 / prm.J2,
@@ -302,7 +349,9 @@ class Winder(Plant):
     to params.R1) and the output J1; `params.brake_model == "friction"` makes the plant
     hybrid (stick/slip decided in `begin_step`) and adds the output brake_slip (+1, −1
     slipping forward/backward, 0 stuck); `params.web_model == "slack"` makes it hybrid
-    too (taut or slack decided in `begin_step`) and adds the last state, slack (m). See
+    too (taut or slack decided in `begin_step`) and adds the last state, slack (m);
+    `params.windup_brake` adds the input brake2 and the outputs brake2_torque and
+    brake2_slip (hybrid: closed or released, stick or slip decided in `begin_step`). See
     the module docstring for the equations.
     """
 
@@ -317,10 +366,17 @@ class Winder(Plant):
         self.friction = params.brake_model == "friction"
         self.build_down = params.build_down
         self.slack_web = params.web_model == "slack"
+        self.windup_brake = params.windup_brake
         # The integrator frames the scalar fast step (see scalar_rates) with begin_step
         # and end_step: the friction brake's stick/slip decision and its stop at zero, the
-        # span's taut/slack decision and its switch when t1 or the slack reaches zero.
-        self.hybrid = self.friction or self.slack_web
+        # span's taut/slack decision and its switch when t1 or the slack reaches zero, the
+        # windup brake's the same and the drive's integrator preset.
+        self.hybrid = self.friction or self.slack_web or self.windup_brake
+        # The windup brake for the present step: closed or released (derivatives called
+        # outside an integrator see it released until a step decides), and while closed
+        # its mode (see `windup_brake_slip`).
+        self.brake2_closed = False
+        self.slip2 = 0.0
         extra_outputs = ()
         if self.build_down:
             self.states = Winder.states + ("R1",)
@@ -330,6 +386,11 @@ class Winder(Plant):
             self.states = self.states + ("slack",)
         if self.friction:
             extra_outputs += ("brake_slip",)
+        if self.windup_brake:
+            self.inputs = Winder.inputs + ("brake2",)
+            extra_outputs += ("brake2_torque", "brake2_slip")
+            # The brake-less model's scalar form, which the windup brake's wraps.
+            self._drive_rates = self._friction_rates if self.friction else winder_rates
         if not params.paper_model:
             self.outputs = self.states + Winder.outputs[len(Winder.states):] + extra_outputs
             # Chosen once here, not tested on every call: the paper's model keeps its own
@@ -352,8 +413,8 @@ class Winder(Plant):
         return list(self._initial)
 
     def tunable_parameters(self) -> tuple[str, ...]:
-        """Every numeric parameter; not brake_model, web_model and build_down, which
-        choose the model's states and equations when it is built."""
+        """Every numeric parameter; not brake_model, web_model, build_down and
+        windup_brake, which choose the model's states and equations when it is built."""
         return tuple(f.name for f in fields(self.params) if f.name not in FIELD_KINDS)
 
     def check_parameters(self, changes: Mapping[str, float]) -> None:
@@ -371,7 +432,8 @@ class Winder(Plant):
 
     def scalar_rates(self):
         """`winder_rates` with the present coefficients for the paper's model,
-        `_friction_rates` for the friction brake, `_slack_web_rates` for the slack web
+        `_friction_rates` for the friction brake, `_slack_web_rates` for the slack web,
+        wrapped by `_windup_brake_rates` (or its slack web form) for the windup brake
         (hybrid plants: the integrator calls begin_step and end_step around each step);
         None with build-down, which takes the general path."""
         # The pair made when the coefficients change, not at every integrator step; the
@@ -381,6 +443,9 @@ class Winder(Plant):
         if self._scalar is None or self._scalar[1] is not self.coefficients:
             rates = (self._slack_web_rates if self.slack_web else
                      self._friction_rates if self.friction else winder_rates)
+            if self.windup_brake:
+                rates = (self._windup_brake_slack_web_rates if self.slack_web
+                         else self._windup_brake_rates)
             self._scalar = (rates, self.coefficients)
         return self._scalar
 
@@ -414,6 +479,35 @@ class Winder(Plant):
                     - c.r1ktb_over_j1 * (slip * max(p, 0.0)))
         return 0.0                                                   # stuck: v1 stays 0
 
+    def _windup_brake_rates(self, c: WinderCoefficients, p, v1, t1, n, v2, V, v2ref,
+                            brake2):
+        """The brake-less model's rates with the windup brake as `begin_step` decided
+        (brake2 is read there): the same numbers, bit for bit, as `_future_derivatives`
+        without build-down."""
+        rates = self._drive_rates(c, p, v1, t1, n, v2, V, v2ref)
+        if self.brake2_closed:                         # (11b), (12b)
+            return (rates[0], rates[1], rates[2], 0.0, self._braked_v2_rate(c, v2, t1))
+        return rates
+
+    def _windup_brake_slack_web_rates(self, c: WinderCoefficients, p, v1, t1, n, v2,
+                                      slack, V, v2ref, brake2):
+        """`_slack_web_rates` with the windup brake as `begin_step` decided: the same
+        numbers, bit for bit, as `_future_derivatives` without build-down."""
+        rates = self._slack_web_rates(c, p, v1, t1, n, v2, slack, V, v2ref)
+        if self.brake2_closed:                         # (11b), (12b)
+            tension = web_tension(t1, slack, self.span_slack, c.compliance)
+            return (rates[0], rates[1], rates[2], 0.0,
+                    self._braked_v2_rate(c, v2, tension), rates[5])
+        return rates
+
+    def _braked_v2_rate(self, c: WinderCoefficients, v2, tension):
+        """dv2/dt with the windup brake closed, (12b): no motor torque, the brake's
+        T2_hold against the motion, or 0.0 while it holds the windup at rest."""
+        slip = self.slip2
+        if slip:
+            return -c.b2_over_j2 * v2 - c.r2sq_over_j2 * tension - slip * c.r2hold_over_j2
+        return 0.0                                                   # stuck: v2 stays 0
+
     def derivatives(self, t: float, x: list[float], u: Mapping[str, float]) -> list[float]:
         """dx/dt of equations (8)-(12); `u` holds V (V) and v2ref (m/s)."""
         p, v1, t1, n, v2 = x
@@ -422,10 +516,14 @@ class Winder(Plant):
     def output(self, x: list[float], u: Mapping[str, float]) -> dict[str, float]:
         """The states plus brake torque (N·m), windup motor command (A) and torque (N·m),
         and the roll angular speeds w1, w2 (rad/s); with build-down also J1 (kg·m²), with
-        the friction brake also brake_slip (the slack web's slack is a state).
+        the friction brake also brake_slip (the slack web's slack is a state), with the
+        windup brake also brake2_torque (N·m) and brake2_slip.
 
         The brake torque is positive when it retards forward motion; a stuck friction
-        brake reports the torque it holds, R1·t1.
+        brake reports the torque it holds, R1·t1. The windup brake's likewise: 0 released,
+        ±T2_hold slipping, −R2·t1 holding the windup against the web (brake2_slip is +1,
+        −1 while the closed brake slips, 0 while it holds or is released); while it is
+        closed the drive is off, so the motor command and torque are 0.
         """
         prm = self.params
         p, v1, t1, n, v2 = x[:5]
@@ -446,6 +544,13 @@ class Winder(Plant):
             out["J1"] = unwind_inertia(prm, R1)
         if self.friction:
             out["brake_slip"] = slip
+        if self.windup_brake:
+            slip2, torque2 = 0.0, 0.0
+            if u["brake2"] < BRAKE2_RELEASED:
+                out["motor_command"] = out["motor_torque"] = 0.0
+                slip2 = windup_brake_slip(v2, t1, prm.R2, prm.T2_hold)
+                torque2 = slip2 * prm.T2_hold if slip2 else -prm.R2 * t1
+            out["brake2_torque"], out["brake2_slip"] = torque2, slip2
         return out
 
     def _slip_of(self, x: Sequence[float]) -> float:
@@ -465,6 +570,18 @@ class Winder(Plant):
             self.slip = 1.0 if x[1] > 0.0 else self._slip_of(x)
         if self.slack_web:
             self.span_slack = x[-1] > 0.0
+        if self.windup_brake:
+            self.brake2_closed = u["brake2"] < BRAKE2_RELEASED
+            if self.brake2_closed:
+                self.slip2 = windup_brake_slip(x[4], x[2], self.params.R2,
+                                               self.params.T2_hold)
+                x = self._preset_integral(x)
+        return x
+
+    def _preset_integral(self, x: list[float]) -> list[float]:
+        """`x` with the drive's integral n preset to R2·t1/K_TM, (11b)."""
+        x = list(x)
+        x[3] = self.coefficients.r2_over_ktm * x[2]
         return x
 
     def end_step(self, t: float, x: list[float], u: Mapping[str, float]) -> list[float]:
@@ -473,8 +590,9 @@ class Winder(Plant):
 
         The friction torque reverses with the motion, so it cannot carry the roll past
         zero: the roll stopped inside the step. A t1 below zero is −t1·L/EA of slack, a
-        slack below zero −slack·EA/L of tension (the same q). The next `begin_step`
-        decides the modes.
+        slack below zero −slack·EA/L of tension (the same q). A closed windup brake
+        stops a windup that slipped through zero, and the drive's integral is preset to
+        the tension at the step's end. The next `begin_step` decides the modes.
         """
         if self.slip and x[1] * self.slip < 0.0:
             x = list(x)
@@ -487,16 +605,21 @@ class Winder(Plant):
             elif x[2] < 0.0:
                 x = list(x)
                 x[2], x[-1] = 0.0, -x[2] * self.coefficients.compliance
+        if self.brake2_closed:
+            x = self._preset_integral(x)
+            if x[4] * self.slip2 < 0.0:
+                x[4] = 0.0
         return x
 
     def _future_derivatives(self, t: float, x: list[float], u: Mapping[str, float]
                             ) -> list[float]:
-        """dx/dt with the build-down state, the friction brake and/or the slack web,
-        (8)-(13), (9') and (10s).
+        """dx/dt with the build-down state, the friction brake, the slack web and/or
+        the windup brake, (8)-(13), (9'), (10s), (11b) and (12b).
 
         (8), (11), (12) are the paper's; the unwind equation (9) takes the brake torque
         of the selected model and, with build-down, J1(R1) and the kinematic term
-        ω1·dR1/dt of (9'); the span is (10) while taut and (10s) while slack.
+        ω1·dR1/dt of (9'); the span is (10) while taut and (10s) while slack; the
+        windup is (11b) and (12b) while its brake is closed.
         """
         c, prm = self.coefficients, self.params
         p, v1, t1, n, v2 = x[:5]
@@ -531,6 +654,9 @@ class Winder(Plant):
                 rates[2] = 0.0
             else:
                 rates.append(0.0)                               # (10), slack stays 0
+        if self.brake2_closed:
+            rates[3] = 0.0                                                         # (11b)
+            rates[4] = self._braked_v2_rate(c, v2, t1)                             # (12b)
         return rates
 
 
@@ -549,7 +675,8 @@ class WinderBatch:
         for prm in self.sets:
             if not prm.paper_model:
                 raise ValueError("WinderBatch integrates the paper's model only: "
-                                 "brake_model 'motor' and build_down false")
+                                 "brake_model 'motor', web_model 'elastic', build_down "
+                                 "and windup_brake false")
         self.coefficients = WinderCoefficients.stacked(self.sets)
 
     def derivatives(self, t: float, X: np.ndarray, U: Mapping[str, object]) -> np.ndarray:

@@ -1,5 +1,6 @@
 """The winder's parameter set: every physical symbol of the paper's nomenclature (SI),
-the model options (brake model, web model, radius build-down), their validation, and
+the model options (brake model, web model, radius build-down, the windup's holding
+brake), their validation, and
 reading them from a TOML file (`winder_params.toml`, the documented set). `plant.winder`
 holds the equations that use them and re-exports these names."""
 
@@ -65,6 +66,9 @@ class WinderParams:
     R_core: float | None = None  # m         spool (core) radius: the empty roll
     J_core: float | None = None  # kg·m²     spool inertia; None: J1 − J_paper(R1)
     static_ratio: float = 1.0    # 1         static / kinetic brake friction, ≥ 1
+    # The windup drive's motor holding brake (not the paper's; off keeps its model).
+    windup_brake: bool = False   # the input brake2 closes a holding brake on the windup
+    T2_hold: float | None = None  # N·m     its torque, static and kinetic (at the drum)
 
     def __post_init__(self) -> None:
         # The gains K_EP, K_TB, K_TM may be 0 (a fault a scenario injects: an E/P without
@@ -87,7 +91,7 @@ class WinderParams:
         self._check_future_work()
 
     def _check_future_work(self) -> None:
-        """Validate the build-down, friction-brake and slack-web options."""
+        """Validate the build-down, friction-brake, slack-web and windup-brake options."""
         for name, models in (("brake_model", BRAKE_MODELS), ("web_model", WEB_MODELS)):
             if getattr(self, name) not in models:
                 raise ValueError(f"winder parameter {name} must be one of "
@@ -98,6 +102,7 @@ class WinderParams:
         if not (self.static_ratio >= 1.0 and math.isfinite(self.static_ratio)):
             raise ValueError(f"winder parameter static_ratio must be at least 1, "
                              f"got {self.static_ratio!r}")
+        self._check_windup_brake()
         for name in ROLL_GEOMETRY + ("J_core",):
             value = getattr(self, name)
             if value is not None and not (value > 0.0 and math.isfinite(value)):
@@ -121,6 +126,20 @@ class WinderParams:
             raise ValueError(f"J_core = {self.J_core} kg·m² gives J1(R1 = {self.R1} m) = "
                              f"{self.J_core + paper:.6g} kg·m², but J1 = {self.J1} kg·m²")
 
+    def _check_windup_brake(self) -> None:
+        """Validate windup_brake and its holding torque T2_hold."""
+        if not isinstance(self.windup_brake, bool):
+            raise ValueError(f"winder parameter windup_brake must be true or false, "
+                             f"got {self.windup_brake!r}")
+        hold = self.T2_hold
+        # 0 N·m is allowed: a worn-out brake, a fault a scenario may inject.
+        if hold is not None and not (hold >= 0.0 and math.isfinite(hold)):
+            raise ValueError(f"winder parameter T2_hold must be a torque >= 0 N·m, "
+                             f"got {hold!r}")
+        if self.windup_brake and hold is None:
+            raise ValueError("windup_brake needs winder parameter 'T2_hold' (N·m, the "
+                             "holding brake's torque at the windup drum)")
+
     @property
     def EA(self) -> float:
         """Web tensile stiffness E·A (N)."""
@@ -128,9 +147,10 @@ class WinderParams:
 
     @property
     def paper_model(self) -> bool:
-        """True when every option is the paper's: motor brake, elastic web, constant R1."""
+        """True when every option is the paper's: motor brake, elastic web, constant R1,
+        no windup holding brake."""
         return (self.brake_model == "motor" and self.web_model == "elastic"
-                and not self.build_down)
+                and not self.build_down and not self.windup_brake)
 
     def paper_inertia(self, R1: float) -> float:
         """(π/2)·ρ·w·(R1⁴ − R_core⁴): the inertia (kg·m²) of the paper wound on the spool."""
@@ -148,7 +168,8 @@ _FIELD_NAMES = tuple(f.name for f in fields(WinderParams))
 PAPER_NUMBERS = _FIELD_NAMES[:_FIELD_NAMES.index("t0") + 1]
 """The numeric parameters of the paper's model, tau_EP … t0, in declaration order."""
 
-FIELD_KINDS = {"brake_model": str, "web_model": str, "build_down": bool}
+FIELD_KINDS = {"brake_model": str, "web_model": str, "build_down": bool,
+               "windup_brake": bool}
 """The parameters that are not numbers, and their TOML type; every other one is a number."""
 
 
@@ -157,11 +178,11 @@ def params_from_mapping(data: Mapping[str, object], source: str = "winder parame
     """WinderParams from a flat mapping of symbol → value.
 
     Every value is a number except brake_model ("motor" or "friction"), web_model
-    ("elastic" or "slack") and build_down (a boolean). Raises ValueError naming the key
-    for an unknown key or a value of the wrong type, and naming every missing key (t0 and
-    the future-work options may be left out; they default to the paper's model).
-    Invalid combinations (build_down without the roll geometry, static_ratio below 1,
-    ...) raise ValueError too.
+    ("elastic" or "slack"), build_down and windup_brake (booleans). Raises ValueError
+    naming the key for an unknown key or a value of the wrong type, and naming every
+    missing key (t0 and the options may be left out; they default to the paper's model).
+    Invalid combinations (build_down without the roll geometry, windup_brake without
+    T2_hold, static_ratio below 1, ...) raise ValueError too.
     """
     known = {f.name: f for f in fields(WinderParams)}
     values = {}

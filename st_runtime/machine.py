@@ -15,6 +15,7 @@ from typing import Any, Callable, Optional, Sequence
 
 from .plant_runner import PlantCoupling, PlantRunner, plant_fault
 from .runtime.program import Program
+from .runtime.reinit import KEPT, Restarter, zero_area
 from .semantics import types as T
 from .trace import TraceError, TraceRecorder
 
@@ -73,6 +74,9 @@ class Machine:
         self.sample_period_ns = program.interval_ns
         self._sampled: tuple[PlantRunner, ...] = ()   # the runners of the trace's task
         self._others: tuple[PlantRunner, ...] = ()    # the slower tasks' runners
+        self._plant_tasks: list[tuple[Any, tuple[PlantRunner, ...]]] = []
+        self._first_scans: dict[int, tuple[Any, Callable[[], None]]] = {}   # see start_plc
+        self._restarter: Optional[Restarter] = None
         couplings = [] if coupling is None else \
             [coupling] if isinstance(coupling, PlantCoupling) else list(coupling)
         if couplings:
@@ -152,16 +156,22 @@ class Machine:
             else:
                 self._others += group
             self._wrap_scan(by_task[key], group)
+            self._plant_tasks.append((by_task[key], group))
 
     def _wrap_scan(self, task: Any, runners: tuple[PlantRunner, ...]) -> None:
-        """Step `runners` at the start of each of `task`'s scans."""
+        """Step `runners` at the start of each of `task`'s scans, and while the PLC is
+        stopped at the instants they would start (`Task.idle`)."""
         scan = task.scan
 
         def plant_then_scan() -> None:
             self.plant_step(task.clock.now_ns, runners)
             scan()
 
+        def plant_only() -> None:
+            self.plant_step(task.clock.now_ns, runners)
+
         task.scan = plant_then_scan
+        task.idle = plant_only
 
     def _hook_fastest_task(self) -> None:
         """Without a plant, trace rows are taken at the start of the fastest cyclic task;
@@ -184,7 +194,13 @@ class Machine:
                 self.trace.sample(task.clock.now_ns)
             scan()
 
+        def sample_only() -> None:
+            if self.trace is not None:
+                self.trace.sample(task.clock.now_ns)
+
         task.scan = sample_then_scan
+        if task.interval_ns is not None:
+            task.idle = sample_only
 
     def plant_step(self, now_ns: int,
                    runners: Optional[tuple[PlantRunner, ...]] = None) -> None:
@@ -203,6 +219,103 @@ class Machine:
                 runner.catch_up(step_ns)
             if self.trace is not None:
                 self.trace.sample(step_ns)
+
+    # ---------------------------------------------------------------- STOP, RUN, restart
+
+    @property
+    def plc_state(self) -> str:
+        """'run', 'stop' (after `stop_plc`) or 'off' (in a restart's time off)."""
+        scheduler = self.program.scheduler
+        if scheduler is None or not scheduler.stopped:
+            return "run"
+        return "off" if scheduler.timed_start != float("inf") else "stop"
+
+    def stop_plc(self) -> None:
+        """The PLC goes to STOP (CODESYS's "Stop"): no task starts from now on (a scan in
+        progress completes), and once none runs the outputs go to their fallbacks: the
+        field side of %Q is all zero (what a PLC in STOP outputs: the digital outputs
+        FALSE) and each analog output card gives its `fallback`. The plants, the A/D
+        sampling and the trace go on. ValueError for a program without tasks."""
+        self._task_model().stop(self._outputs_fail_safe)
+
+    def start_plc(self) -> None:
+        """The stopped PLC starts again with its variables as they are (CODESYS's
+        "Start"): each task at its next due instant; the analog outputs follow the image
+        again from the end of the first scan of their plant's task."""
+        self._task_model().start()
+        self._release_after_first_scans()
+
+    def restart_plc(self, kind: str, off_ns: int = 0) -> None:
+        """A restart of kind 'warm' (a power cycle: RETAIN and PERSISTENT variables kept),
+        'cold' (PERSISTENT kept) or 'origin' (nothing kept): the PLC stops now, stays
+        off for `off_ns` (outputs at their fallbacks, no scan), then its variables are
+        initialised again but for those kept (`runtime.reinit`) and the tasks start
+        anew, from their first cycle. The plants go on throughout. ValueError for an
+        unknown kind or a program without tasks."""
+        if kind not in KEPT:
+            raise ValueError(f"a restart is {', '.join(KEPT)}, not {kind!r}")
+        scheduler = self._task_model()
+        at = scheduler.instant if scheduler.instant is not None else scheduler.now()
+        scheduler.stop(self._outputs_fail_safe)
+
+        def power_on() -> None:
+            if self._restarter is None:
+                self._restarter = Restarter(self.program)
+            self._restarter.restart(kind)
+            scheduler.start(fresh=True)
+            self._release_after_first_scans()
+
+        scheduler.start_at(at + int(off_ns), power_on)
+
+    def _task_model(self) -> Any:
+        if self.program.timing is None:
+            raise ValueError("the program runs without tasks (it has no CONFIGURATION): "
+                             "there is no PLC task model to stop or restart")
+        return self.program.task_model()
+
+    def _analog_outputs(self, runners: Sequence[PlantRunner]) -> list[Any]:
+        """The output cards with a fallback (`AnalogOutput`s) that drive `runners`'
+        plants: their output channels (inside a delay's or a fault's wrapper too) and
+        the speed reference's target."""
+        found = []
+        for runner in runners:
+            for channel in runner.coupling.outputs:
+                while hasattr(channel, "channel"):
+                    channel = channel.channel
+                found.append(channel)
+            found += [getattr(s, "target", None) for s in runner.coupling.sources]
+        return [c for c in found if hasattr(c, "fail_safe")]
+
+    def _outputs_fail_safe(self) -> None:
+        """The PLC has stopped: the outputs at their fallbacks (see `stop_plc`)."""
+        for task, scan in self._first_scans.values():
+            task.scan = scan           # a start whose first scan did not come
+        self._first_scans.clear()
+        field = self.program.image.field
+        for channel in self._analog_outputs(self.runners):
+            channel.fail_safe(field)   # ("hold" takes the image's value, before it goes)
+        zero_area(field, "Q")
+
+    def _release_after_first_scans(self) -> None:
+        """After the next scan of each plant's task, its analog outputs follow the image
+        again (that scan has written the outputs; the plant step at its start still saw
+        the fallbacks, as the card gave them until then)."""
+        for task, runners in self._plant_tasks:
+            cards = [c for c in self._analog_outputs(runners) if c.failed_safe]
+            if not cards or id(task) in self._first_scans:
+                continue
+            scan = task.scan
+
+            def first_scan(task: Any = task, scan: Callable[[], None] = scan,
+                           cards: list[Any] = cards) -> None:
+                task.scan = scan
+                self._first_scans.pop(id(task), None)
+                scan()
+                for card in cards:
+                    card.release()
+
+            self._first_scans[id(task)] = (task, scan)
+            task.scan = first_scan
 
     # ---------------------------------------------------------------- trace
 

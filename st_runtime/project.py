@@ -468,7 +468,8 @@ def _channels(project: Project, program: Any,
                     raise ValueError(f"delay must be a whole number of plant steps >= 0, "
                                      f"not {delay!r}")
                 channel = kinds[table](**arguments)
-                program.image.field.read_address(channel.address)
+                for address in channel.addresses:     # its own, and a card's status word
+                    program.image.field.read_address(address)
                 if delay:
                     # A communications link: a pure delay of `delay` plant steps.
                     channel = DelayedOutput(channel, delay, 0.0) if is_output \
@@ -478,10 +479,14 @@ def _channels(project: Project, program: Any,
             # Two channels on one address, or on overlapping bytes, would overwrite each
             # other (an input) or drive two signals from one output.
             for other_where, other, other_signal in used:
-                if _overlap(channel.address, other.address):
+                clash = next(((mine, theirs) for mine in channel.addresses
+                              for theirs in other.addresses if _overlap(mine, theirs)), None)
+                if clash is not None:
                     verb = "drives" if channel.direction == "out" else "carries"
-                    raise ProjectError(f"{path}: error: {where}: {channel.address} overlaps "
-                                       f"{other.address} of {other_where}, which already "
+                    mine, theirs = (f"status {a}" if a == getattr(c, "status", None) else a
+                                    for a, c in zip(clash, (channel, other)))
+                    raise ProjectError(f"{path}: error: {where}: {mine} overlaps "
+                                       f"{theirs} of {other_where}, which already "
                                        f"{verb} '{other_signal}'")
             used.append((where, channel, given))
             out[name][1 if is_output else 0].append(channel)

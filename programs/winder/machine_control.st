@@ -1,79 +1,154 @@
 (*
     machine_control.st
-    Winder rebuild: the operator's commands and the regulator's mode (main task).
+    Winder: the operator's commands and the engineering screen (main task).
 
-    As in the paper, the HMI and mode logic run in the main program, the time-critical
-    regulator in its own task. MachineControl turns the HMI's pushbuttons and settings
-    into the commands the drive gets (run, enable, speed setpoint) and into the
-    regulator's mode; TensionControl reports back the machine state and whether a start
-    is permitted.
+    MachineControl is the one place where what the HMI writes is checked: every command
+    and parameter is validated here, the value in effect is written back to the HMI, and
+    the validated copies go to the Control task in gSettings and gParams, each published
+    in one statement. Pushbuttons are reset once seen, so a press is never lost between
+    HMI polls and never acts twice.
 
-        HMI commands --> MachineControl --> drive: run %QX8.0, enable %QX8.1, speed %QW2
-                                        --> gDriveRun, gManualMode --> TensionControl
-                                        (gDriveRun, gDriveEnable: the drive of the ST
-                                        simulation, paper_method/)
+        HMI --> MachineControl --> gSettings, gParams --> TensionControl (Control task)
+                               <-- gStatus (start permitted, tripped, manual voltage)
 *)
+
+(* A REAL request checked against its range: NaN and ±INF are refused (the value in
+   effect is kept and written back); a finite value outside the range is clamped when
+   `clamp`, else refused. Returns TRUE when the request was refused. *)
+FUNCTION F_ValidateReal : BOOL
+VAR_INPUT
+    minimum  : REAL;
+    maximum  : REAL;
+    clamp    : BOOL;              (* TRUE: clamp a finite value; FALSE: refuse it *)
+END_VAR
+VAR_IN_OUT
+    request  : REAL;              (* the HMI's value; the value in effect on return *)
+    inEffect : REAL;              (* the validated value *)
+END_VAR
+    (* x - x is 0.0 for every finite x, and NaN for NaN and ±INF; comparisons with NaN
+       are FALSE. *)
+    IF NOT (request - request = 0.0)
+       OR (NOT clamp AND NOT (request >= minimum AND request <= maximum)) THEN
+        F_ValidateReal := TRUE;
+    ELSE
+        inEffect := LIMIT(minimum, request, maximum);
+        F_ValidateReal := FALSE;
+    END_IF
+    request := inEffect;
+END_FUNCTION
+
+
 PROGRAM MachineControl
 VAR
     diAutoSelect    AT %IX8.0 : BOOL; (* desk selector, TRUE = AUTO allowed *)
-    diEStopOk       AT %IX8.2 : BOOL; (* E-stop circuit healthy (normally closed) *)
-    doDriveRun      AT %QX8.0 : BOOL; (* drive run command: TRUE ramps to the speed
-                                         setpoint, FALSE is a normal stop *)
-    doDriveEnable   AT %QX8.1 : BOOL; (* drive enable: FALSE is the drive's quick stop.
-                                         De-energised to stop, so a PLC in STOP (all
-                                         outputs off) stops the machine *)
-    aqSpeedSetpoint AT %QW2   : INT;  (* speed setpoint to the drive, 0..32767 = 0..50 m/s *)
-    runLatch        : BOOL;           (* run commanded, until stop or E-stop *)
-    faultManual     : BOOL;           (* MANUAL forced by a load cell fault, latched *)
-    aoSpeed         : FB_AnalogOut;
-    eStop           : BOOL;           (* emergency stop from either source *)
+    settings        : ST_WinderSettings;
+    params          : ST_TensionParams;
+    runLatch        : BOOL;           (* run requested, until stop, E-stop or a trip *)
+    manualVoltage   : REAL;           (* V, the MANUAL voltage in effect *)
+    manualTrackSeen : UDINT;          (* gStatus.nManualTrackCount last taken over *)
+    alParameter     : FB_AlarmWord;   (* bit 0: a refused value or defaults in use *)
+    firstScan       : BOOL := TRUE;
+    defaultsInUse   : BOOL;           (* the parameters were lost: defaults are in use *)
+END_VAR
+VAR_TEMP
+    refused         : BOOL;           (* a request was refused this scan *)
+END_VAR
+VAR CONSTANT
+    PARAMETER_SIGNATURE : DWORD := 16#57494E44;   (* 'WIND' *)
 END_VAR
 
-    (* ---------------------------------------------------------------- HMI limits
-       The HMI may write anything; clamp here and write back so it shows what is in
-       effect (the paper's interface test drives every control to its extremes). *)
-    hmiTensionSetpoint := LIMIT(0.0, hmiTensionSetpoint, TENSION_SP_MAX);
-    hmiSpeedSetpoint := LIMIT(0.0, hmiSpeedSetpoint, SPEED_SP_MAX);
-    hmiManualVoltage := LIMIT(0.0, hmiManualVoltage, EP_VOLTAGE_MAX);
-    (* The engineering screen's parameters, likewise. *)
-    parTensionKp := LIMIT(0.0, parTensionKp, KP_MAX);
-    parTensionKi := LIMIT(0.0, parTensionKi, KI_MAX);
-    parTensionRampRate := MAX(parTensionRampRate, 0.0);
-    parDecelStep := LIMIT(0.0, parDecelStep, DECEL_STEP_MAX);
-    parDecelRampRate := MAX(parDecelRampRate, 0.0);
-    parStandstillVoltage := LIMIT(0.0, parStandstillVoltage, EP_VOLTAGE_MAX);
-    parHoldRampRate := MAX(parHoldRampRate, 0.0);
-    parDeviationLimit := MAX(parDeviationLimit, 0.0);
+    (* ---------------------------------------------------------------- restart
+       The PERSISTENT parameters are their declared defaults after they were lost
+       (a reset origin, a failed retain memory): say so until acknowledged. *)
+    IF firstScan THEN
+        defaultsInUse := parSignature <> PARAMETER_SIGNATURE;
+        parSignature := PARAMETER_SIGNATURE;
+        manualVoltage := 0.0;
+        firstScan := FALSE;
+    END_IF
+
+    (* ---------------------------------------------------------------- operator
+       A request is checked when it differs from the value in effect (NaN differs from
+       everything), so an unchanged HMI costs one comparison per value. *)
+    IF hmiTensionSetpoint <> settings.fTensionSetpoint THEN
+        refused := F_ValidateReal(TENSION_SP_MIN, TENSION_SP_MAX, TRUE,
+                                  hmiTensionSetpoint, settings.fTensionSetpoint) OR refused;
+    END_IF
+    IF hmiSpeedSetpoint <> settings.fSpeedSetpoint THEN
+        refused := F_ValidateReal(0.0, SPEED_SP_MAX, TRUE, hmiSpeedSetpoint,
+                                  settings.fSpeedSetpoint) OR refused;
+    END_IF
+    IF gStatus.nManualTrackCount <> manualTrackSeen THEN
+        (* the regulator entered MANUAL from its present output *)
+        manualTrackSeen := gStatus.nManualTrackCount;
+        manualVoltage := gStatus.fManualVoltage;
+        hmiManualVoltage := manualVoltage;
+    END_IF
+    IF hmiManualVoltage <> manualVoltage THEN
+        refused := F_ValidateReal(0.0, EP_VOLTAGE_MAX, TRUE, hmiManualVoltage, manualVoltage)
+                   OR refused;
+    END_IF
+    IF manualVoltage <> settings.fManualVoltage THEN
+        settings.fManualVoltage := manualVoltage;
+        settings.nManualCount := settings.nManualCount + 1;
+    END_IF
+    settings.bManual := NOT diAutoSelect OR hmiModeRequest = E_RegulatorMode.Manual;
+
+    (* ---------------------------------------------------------------- parameters *)
+    IF parTensionKp <> params.fKp THEN
+        refused := F_ValidateReal(KP_MIN, KP_MAX, FALSE, parTensionKp, params.fKp) OR refused;
+    END_IF
+    IF parTensionKi <> params.fKi THEN
+        refused := F_ValidateReal(KI_MIN, KI_MAX, FALSE, parTensionKi, params.fKi) OR refused;
+    END_IF
+    IF parTensionRampRate <> params.fSetpointRampRate THEN
+        refused := F_ValidateReal(RAMP_RATE_MIN, 10000.0, FALSE, parTensionRampRate,
+                                  params.fSetpointRampRate) OR refused;
+    END_IF
+    IF parStandstillVoltage <> params.fStandstillVoltage THEN
+        refused := F_ValidateReal(0.5, 5.0, FALSE, parStandstillVoltage,
+                                  params.fStandstillVoltage) OR refused;
+    END_IF
+    IF parHoldRampRate <> params.fHoldRampRate THEN
+        refused := F_ValidateReal(0.1, 10.0, FALSE, parHoldRampRate, params.fHoldRampRate)
+                   OR refused;
+    END_IF
+    IF parDeviationLimit <> params.fDeviationLimit THEN
+        refused := F_ValidateReal(10.0, 1000.0, FALSE, parDeviationLimit,
+                                  params.fDeviationLimit) OR refused;
+    END_IF
+    IF parDeviationDelay <> params.tDeviationDelay THEN
+        IF parDeviationDelay >= T#1s AND parDeviationDelay <= T#10m THEN
+            params.tDeviationDelay := parDeviationDelay;
+        ELSE
+            parDeviationDelay := params.tDeviationDelay;
+            refused := TRUE;
+        END_IF
+    END_IF
+    params.bManualTrack := parManualTrack;
+    params.bFeedForward := parFeedForward;
 
     (* ---------------------------------------------------------------- run / stop
-       Pushbuttons: the HMI sets them, the PLC resets them once seen, so a press is
-       never lost between HMI polls and never acts twice. Stop and E-stop win over run.
-       A start is accepted only when TensionControl permits it (at standstill, brake at
-       its hold voltage): after an E-stop the operator must wait for the brake. *)
-    eStop := NOT diEStopOk OR hmiEStop;
-    IF eStop OR hmiStop THEN
+       A run press is accepted when the regulator permits a start; a stop, an E-stop or
+       a trip drops the request. *)
+    IF hmiStop OR gStatus.bEStopActive OR gStatus.bTripped THEN
         runLatch := FALSE;
-    ELSIF hmiRun AND gStartPermitted THEN
+    ELSIF hmiRun AND gStatus.bStartPermitted THEN
         runLatch := TRUE;
     END_IF
+    settings.bRun := runLatch;
+    settings.bQuickStop := hmiEStop;
+    IF hmiAlarmAck THEN
+        settings.nAckCount := settings.nAckCount + 1;
+        defaultsInUse := FALSE;
+    END_IF
+    alParameter(causes := BOOL_TO_DWORD(refused OR defaultsInUse), ack := hmiAlarmAck);
+    hmiParameterAlarm := alParameter.alarms.0;
     hmiRun := FALSE;
     hmiStop := FALSE;
-    gDriveRun := runLatch;
-    doDriveRun := runLatch;
-    gDriveEnable := NOT eStop;
-    doDriveEnable := gDriveEnable;
-    hmiReadyToStart := gStartPermitted AND NOT eStop AND NOT runLatch;
-    aoSpeed(value := hmiSpeedSetpoint, engMin := 0.0, engMax := SPEED_RANGE, rawMax := RAW_FULL_SCALE);
-    aqSpeedSetpoint := aoSpeed.raw;
+    hmiAlarmAck := FALSE;
+    hmiReadyToStart := gStatus.bStartPermitted AND NOT runLatch;
 
-    (* ---------------------------------------------------------------- mode
-       MANUAL if the desk selector or the HMI asks for it, or after a load cell fault.
-       The fault latch is released only once the signal is good again and the operator
-       has selected MANUAL, so AUTO is always re-entered by an operator action. *)
-    IF hmiTensionSensorFault THEN
-        faultManual := TRUE;
-    ELSIF NOT diAutoSelect OR hmiModeRequest = E_RegulatorMode.Manual THEN
-        faultManual := FALSE;
-    END_IF
-    gManualMode := NOT diAutoSelect OR hmiModeRequest = E_RegulatorMode.Manual OR faultManual;
+    gSettings := settings;
+    gParams := params;
 END_PROGRAM

@@ -56,6 +56,12 @@ class Channel:
         """'%IW0 (signal 'p')': how messages name this channel."""
         return f"{self.address} (signal '{self.signal}')"
 
+    @property
+    def addresses(self) -> tuple[str, ...]:
+        """Every address of the field image this channel writes or reads: its own, and
+        an analog input card's status word."""
+        return (self.address,)
+
     def plant_step(self, values: PlantValues, dt: float) -> None:
         """Follow the plant through one step of dt seconds (inputs only)."""
 
@@ -73,9 +79,11 @@ class Channel:
         inputs.update(self.update(field))
 
     def check(self, field: FieldImage) -> None:
-        """Raise ValueError, naming the channel, if its address is outside the image."""
+        """Raise ValueError, naming the channel, if one of its addresses is outside the
+        image."""
         try:
-            field.read_address(self.address)
+            for address in self.addresses:
+                field.read_address(address)
         except ValueError as exc:
             raise ValueError(f"{self.where}: {exc}") from None
 
@@ -141,6 +149,21 @@ def _example_address(area: str, elementary: Elementary, parts: tuple[int, ...]) 
     return format_address(area, size, (parts[0], 0) if size == "X" else (parts[0],))
 
 
+def check_word_address(where: str, key: str, address: Any) -> str:
+    """The normalised text of the %IW address that argument `key` gives (a WORD of the
+    input image, such as a card's status word); ValueError naming the channel and the key
+    for anything else."""
+    if isinstance(address, str):
+        try:
+            area, size, parts = parse_address(address)
+        except ValueError as exc:
+            raise ValueError(f"{where}: {key}: {exc}") from None
+        if area == "I" and size == "W":
+            return format_address(area, size, parts)
+    raise ValueError(f"{where}: {key} must be an %IW address (a WORD of the input image, "
+                     f"e.g. '%IW10'), not {address!r}")
+
+
 def integer_type(where: str, type_name: str, kinds: tuple[str, ...] = ("signed", "unsigned",
                                                                        "bits")) -> Elementary:
     """The elementary type of an integral raw value; ValueError if it is not one."""
@@ -195,8 +218,13 @@ class ChannelWrapper(Channel):
         self.address = channel.address
         self.type_name = channel.type_name
 
+    @property
+    def addresses(self) -> tuple[str, ...]:
+        """The wrapped channel's addresses."""
+        return self.channel.addresses
+
     def check(self, field: FieldImage) -> None:
-        """Check the wrapped channel's address."""
+        """Check the wrapped channel's addresses."""
         self.channel.check(field)
 
     def __getattr__(self, name: str) -> Any:

@@ -251,6 +251,9 @@ class Task:
     watchdog_sensitivity: int = 1
     span: Any = None   # where the task is declared (a watchdog fault points there)
     stats: TaskStats = field(default_factory=TaskStats)
+    # What the task's slot does while the PLC is stopped (a cyclic task only): the plant
+    # it steps and the trace it samples go on, its programs do not run.
+    idle: Optional[Callable[[], None]] = None
     next_due: float = 0
     clock: _clock.TaskClock = field(default_factory=_clock.TaskClock)
     _trigger_memory: bool = False
@@ -344,6 +347,14 @@ class Scheduler:
         # _run_task): part of every due time, whatever the horizon.
         self.watchdog_limit: float = INFINITY
         self.observer: Optional[Observer] = None   # see observe
+        self.instant: Optional[float] = None   # the instant of the observer's call under way
+        # The PLC's operating state (see stop): in STOP no task starts.
+        self.stopped = False
+        self._on_stopped: Optional[Callable[[], None]] = None   # when the last scan ends
+        self._stopped_at: float = 0                              # when it was stopped
+        self._start_at: float = INFINITY                         # a timed start (restart)
+        self._on_start: Optional[Callable[[], None]] = None
+        self._run_horizon: float = INFINITY     # the horizon of the run under way
 
     # ---------------------------------------------------------------- time
 
@@ -386,8 +397,111 @@ class Scheduler:
     def _observe_due(self, now: float) -> None:
         observer = self.observer
         while observer is not None and observer.next_ns <= now:
-            observer.next_ns = observer.call(observer.next_ns)
+            self.instant = observer.next_ns
+            try:
+                observer.next_ns = observer.call(observer.next_ns)
+            finally:
+                self.instant = None
             observer = self.observer
+
+    # ---------------------------------------------------------------- STOP and RUN
+
+    def stop(self, on_stopped: Optional[Callable[[], None]] = None) -> None:
+        """Put the PLC in STOP: from now on no task starts, and a scan in progress (the
+        call came from inside it) completes without letting another one in, as a
+        PLC's STOP waits for the cycle to end. `on_stopped()` runs once no scan runs.
+        While stopped, each cyclic task's `idle` runs at the task's due instants (the
+        plant and the trace go on); no scan, no statistics. A stop of a stopped PLC
+        changes nothing but a pending timed start, which it cancels."""
+        self._start_at, self._on_start = INFINITY, None
+        if self.stopped:
+            return
+        self.stopped = True
+        self._on_stopped = on_stopped
+        self._stopped_at = self.instant if self.instant is not None else self.now()
+        self.horizon = -INFINITY
+        if self.cpu.running:
+            self._update_due(self.cpu.running[-1].priority)
+
+    @property
+    def timed_start(self) -> float:
+        """When a stopped PLC starts by itself (`start_at`; INFINITY: it does not)."""
+        return self._start_at
+
+    def start_at(self, at_ns: float, on_start: Callable[[], None]) -> None:
+        """A stopped PLC calls `on_start()` at `at_ns` (before the observer's call of that
+        instant), which is to `start` it: the end of a restart's time off."""
+        self._start_at, self._on_start = at_ns, on_start
+
+    def start(self, fresh: bool = False) -> None:
+        """RUN again: each task from its first due instant at or after now, cyclic tasks
+        on their grid (multiples of the interval, so that the plants they step keep
+        their steps), the main task at once, an event task at its next rising edge.
+        `fresh` (a restart): the statistics start anew, so the first scan of each task
+        is its first cycle again."""
+        self.stopped = False
+        self._on_stopped = None
+        self._start_at, self._on_start = INFINITY, None
+        self.horizon = self._run_horizon
+        now = self.now()
+        for task in self.tasks:
+            if fresh:
+                task.stats = TaskStats(fold_every=task.stats.fold_every)
+                task._too_long_in_a_row = 0
+                task._trigger_memory = False
+            if task.trigger is not None:
+                task.next_due = INFINITY
+            elif task.interval_ns is None:
+                task.next_due = now
+            else:
+                task.next_due = _grid_at_or_after(now, task.interval_ns)
+
+    def _run_stopped(self, end: float) -> None:
+        """The PLC in STOP until `end` or until it starts: at each instant, a timed start
+        first, then the observer, then the `idle` of the cyclic tasks due (in priority
+        order, as their scans would run). Returns at `end` (virtual time: the clock
+        there) or once started.
+
+        The stop's `on_stopped` (the outputs to their fallbacks) comes after the plant
+        steps of the instant the PLC stopped at (late, after the scan that was running
+        then): those integrate the period before it, when the outputs were still the
+        program's."""
+        idle = [t for t in self.tasks if t.idle is not None and t.interval_ns is not None]
+        since = self._stopped_at if self._on_stopped is not None else self.now()
+        due = [_grid_at_or_after(since, t.interval_ns) for t in idle]
+        while True:
+            now = self.now()
+            if now >= end:
+                break
+            if now >= self._start_at:
+                self._on_start()
+                if not self.stopped:
+                    return
+            if self.observer is not None:
+                self._observe_due(now)
+                if not self.stopped:
+                    return
+                if self._start_at <= now:
+                    continue          # a restart without time off: it starts at once
+            upcoming = min(end, self._start_at)
+            if self.observer is not None and self.observer.next_ns < upcoming:
+                upcoming = self.observer.next_ns
+            for k, task in enumerate(idle):
+                if due[k] <= now:
+                    task.clock.now_ns = due[k]
+                    task.idle()
+                    due[k] = _grid_at_or_after(now + 1, task.interval_ns)
+                if due[k] < upcoming:
+                    upcoming = due[k]
+            self._stopped_now()
+            self._idle_until(upcoming)
+        self._stopped_now()
+
+    def _stopped_now(self) -> None:
+        """Run the stop's `on_stopped`, once."""
+        if self._on_stopped is not None:
+            stopped, self._on_stopped = self._on_stopped, None
+            stopped()
 
     # ---------------------------------------------------------------- running
 
@@ -415,7 +529,9 @@ class Scheduler:
                 self.origin_ns = wall - int(start / (self.speed or 1.0))
                 self._anchored_speed = self.speed
         end = start + int(duration_ns)   # times stay ints (ns)
-        self.horizon = end + int(then_ns)
+        self.horizon = self._run_horizon = end + int(then_ns)
+        if self.stopped:
+            self.horizon = -INFINITY       # no task starts, not even a preempting one
         if self.realtime:
             gc.disable()   # no collector pauses inside deadlines; collected when idle
             if self.want_fifo and not self.fifo:
@@ -423,12 +539,19 @@ class Scheduler:
         try:
             tasks, events, cpu = self.tasks, self._event_tasks, self.cpu
             paced = self.realtime or bool(self.speed)
+            if self.stopped:
+                self._run_stopped(end)
             while True:
                 now = cpu.clock() if self.realtime else cpu.t
                 if now >= end:
                     break
                 if self.observer is not None:
                     self._observe_due(now)
+                    # Only an observer (a scenario's action) stops the PLC during a run:
+                    # a run without one tests nothing more per scan.
+                    if self.stopped:
+                        self._run_stopped(end)
+                        continue
                 if events:
                     self._poll_events(now)
                 upcoming = INFINITY if self.observer is None else self.observer.next_ns
@@ -621,6 +744,11 @@ class Scheduler:
         raise WatchdogFault(f"watchdog of task {task.name}: the scan has run longer than "
                             f"{_limit_text(task)} and is still running{held}",
                             task.span if top is task else None)
+
+
+def _grid_at_or_after(now: float, interval_ns: int) -> int:
+    """The first multiple of `interval_ns` at or after `now`."""
+    return -(-int(now) // interval_ns) * interval_ns
 
 
 def _limit_text(task: Task) -> str:

@@ -17,6 +17,7 @@ from ..runtime.image import SIZE_TYPES, parse_address
 from ..semantics import types as T
 from .expectations import read_golden
 from .file import Action, Expectation, Scenario, is_number, parse_duration
+from .plc import check_plc_timeline, plc_writer
 from .text import duration_text
 
 
@@ -36,6 +37,9 @@ class ScenarioBinding:
         self.channel_faults: dict[str, dict[str, Any]] = {}   # address → delay, lost
         for action in scenario.actions:
             self.writes.append(self._action(action))
+        # The actions apply at sample instants (run.py): the scenario's sample step.
+        check_plc_timeline(scenario.actions, scenario.sample_ns or machine.sample_period_ns,
+                           fail)
         from ..trace import TraceError
 
         self.columns: list[tuple[str, Callable[[], Any]]] = []
@@ -112,6 +116,9 @@ class ScenarioBinding:
             steps.append(self._channel_fault(address, faults, where))
         if action.ramp is not None:
             self._ramp_target(action, where)   # validate now; the ramp starts at `at`
+        plc = plc_writer(action, self.machine, where, self.fail)
+        if plc is not None:
+            steps.append(plc)                  # last: a `set` of the action comes first
         return steps
 
     def _setter(self, target: str, value: Any, where: str, key: str) -> Callable[[], None]:
@@ -289,9 +296,9 @@ class ScenarioBinding:
 
     def _channel_fault(self, address: str, faults: dict[str, Any],
                        where: str) -> Callable[[], None]:
-        """A fault of an I/O channel: noise on an A/D, a delay on any channel's link, a
-        lost output. The channel is rebuilt from its base each time, so a later action
-        can change or clear one fault and keep the others."""
+        """A fault of an I/O channel: noise, a broken wire or a failed card on an A/D, a
+        delay on any channel's link, a lost output. The channel is rebuilt from its base
+        each time, so a later action can change or clear one fault and keep the others."""
         from ..io import AnalogInput, DelayedInput, DelayedOutput, LostOutput
         runners = self.machine.runners
         if not runners:
@@ -309,8 +316,9 @@ class ScenarioBinding:
         base = channels[index]
         while hasattr(base, "channel"):
             base = base.channel
-        if "noise_std" in faults and not isinstance(base, AnalogInput):
-            raise self.fail(where, f"channel {address}: noise_std is for an analog input")
+        for fault in ("noise_std", "wire_break", "card_fault"):
+            if fault in faults and not isinstance(base, AnalogInput):
+                raise self.fail(where, f"channel {address}: {fault} is for an analog input")
         if "lost" in faults and base.direction != "out":
             raise self.fail(where, f"channel {address}: lost is for an output channel")
         step_ns = runner.dt_ns
@@ -322,7 +330,11 @@ class ScenarioBinding:
         def apply() -> None:
             if "noise_std" in faults:
                 base.noise_std = float(faults["noise_std"])
-            state.update({k: v for k, v in faults.items() if k != "noise_std"})
+            card = {k: faults[k] for k in ("wire_break", "card_fault") if k in faults}
+            if card:
+                base.set_faults(**card)     # the card's own state, kept across rebuilds
+            state.update({k: v for k, v in faults.items()
+                          if k not in ("noise_std", "wire_break", "card_fault")})
             channel = base
             if state["delay"]:
                 channel = delayed(channel, state["delay"] // step_ns,

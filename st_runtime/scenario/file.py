@@ -17,6 +17,7 @@ from typing import Any, Callable, Optional
 from ..frontend.literals import LiteralError, duration_ns
 from ..runtime.image import parse_address
 from ..source import toml_error_place
+from .plc import describe_plc, parse_plc_keys
 from .text import number_text, duration_text
 
 
@@ -37,6 +38,8 @@ class Action:
     plant: dict[str, float] = field(default_factory=dict)
     parameters: dict[str, float] = field(default_factory=dict)
     channel: dict[str, dict[str, Any]] = field(default_factory=dict)   # address → faults
+    plc: Optional[str] = None                   # "stop" or "run"
+    restart: Optional[dict[str, Any]] = None    # kind, off_ns
 
     def describe(self) -> str:
         """One line for a monitor: `#3 at 10s: set GLOBALS.hmiRun = True`."""
@@ -48,6 +51,7 @@ class Action:
         parts += [f"plant {k} = {v}" for k, v in self.plant.items()]
         parts += [f"parameter {k} = {v}" for k, v in self.parameters.items()]
         parts += [f"channel {k} {v}" for k, v in self.channel.items()]
+        parts += describe_plc(self)
         return f"#{self.index} at {duration_text(self.at_ns)}: " + ", ".join(parts)
 
 
@@ -162,8 +166,9 @@ MAX_DURATION_NS = 7 * 86_400 * 10**9
 at the winder's pace)."""
 
 _SCENARIO_KEYS = {"name", "duration", "sample", "record", "plant_parameters"}
-_ACTION_KEYS = {"at", "set", "ramp", "force", "unforce", "plant", "parameters", "channel"}
-_CHANNEL_FAULTS = {"noise_std", "delay", "lost"}
+_ACTION_KEYS = {"at", "set", "ramp", "force", "unforce", "plant", "parameters", "channel",
+                "plc", "restart"}
+_CHANNEL_FAULTS = {"noise_std", "delay", "lost", "wire_break", "card_fault"}
 _KIND_KEYS = {
     "within": ({"signal", "low", "high"}, {"from", "to", "equals"}),
     "never": ({"signal"}, {"low", "high", "from", "to", "equals"}),
@@ -266,8 +271,9 @@ def _action(index: int, entry: dict, duration: int, fail: Callable) -> Action:
         raise fail(where, f"at = {duration_text(action.at_ns)} is outside the run (0 to "
                    f"{duration_text(duration)})")
     if not set(entry) & (_ACTION_KEYS - {"at"}):
-        raise fail(where, "nothing to do: give set, ramp, force, unforce, plant, parameters "
-                   "or channel")
+        raise fail(where, "nothing to do: give set, ramp, force, unforce, plant, parameters, "
+                   "channel, plc or restart")
+    parse_plc_keys(entry, action, where, fail, parse_duration)
     for key in ("set", "force", "plant", "parameters", "channel"):
         if key in entry:
             if not isinstance(entry[key], dict) or not entry[key]:
@@ -306,6 +312,10 @@ def _action(index: int, entry: dict, duration: int, fail: Callable) -> Action:
         if "lost" in faults and faults["lost"] not in ("hold", "zero", False):
             raise fail(where, f"{what}: lost is \"hold\" (keep the last value), \"zero\" "
                        "or false (restored)")
+        for key in ("wire_break", "card_fault"):
+            if key in faults and not isinstance(faults[key], bool):
+                raise fail(where, f"{what}: {key} is true (the fault) or false (mended), "
+                           f"not {faults[key]!r}")
     for name, value in action.parameters.items():
         if not is_number(value):
             raise fail(where, f"parameters.{name}: a plant parameter takes a number, not "

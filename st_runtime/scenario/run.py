@@ -189,6 +189,7 @@ def _run(scenario: Scenario, binding: ScenarioBinding, sample: int, plant_ns: in
     scan_tasks = {e.task.upper(): binding._task(e.task)
                   for e in scenario.expectations if e.kind == "max_scan_time"}
     seen_cycles = {name: 0 for name in scan_tasks}
+    seen_stats = {name: task.stats for name, task in scan_tasks.items()}   # a restart's anew
     scans: dict[str, list[tuple[int, int]]] = {name: [] for name in scan_tasks}  # (t, exec)
 
     times: list[float] = []
@@ -229,6 +230,8 @@ def _run(scenario: Scenario, binding: ScenarioBinding, sample: int, plant_ns: in
         for read, append in columns:
             append(read())
         for name, task in scan_tasks.items():
+            if task.stats is not seen_stats[name]:      # restarted: statistics from zero
+                seen_stats[name], seen_cycles[name] = task.stats, 0
             new = task.stats.cycles - seen_cycles[name]
             seen_cycles[name] = task.stats.cycles
             recent = task.stats.exec.recent

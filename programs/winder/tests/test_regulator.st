@@ -108,24 +108,49 @@ END_VAR
 END_FUNCTION_BLOCK
 
 
-(* Track wins over MANUAL and AUTO, clamped to the limits; the deceleration step ramps in
-   at decelRate (1 V/s: 0.05 V a call) on top of the PI while decelerating. *)
+(* Track wins over MANUAL and AUTO, clamped to the limits; back in AUTO at zero error the
+   feed-forward adds to the output at once and the integrator keeps its share (bumpless:
+   it tracked out - P - FF while tracking). *)
 {attribute 'test'}
-FUNCTION_BLOCK TestTensionPITrackAndTheDecelerationStep
+FUNCTION_BLOCK TestTensionPITrackAndFeedForward
 VAR
     pi : FB_TensionPI;
     manualVoltage : REAL;
-    i : INT;
 END_VAR
     pi(setpoint := 800.0, actual := 800.0, sampleTime := T#50ms, kp := 0.001, ki := 2.0,
        track := TRUE, trackValue := 12.0, manual := TRUE, manualValue := manualVoltage);
     ASSERT_NEAR(10.0, pi.out, 0.0, 'track, clamped to outMax');
-    pi(track := TRUE, trackValue := 3.0, manual := FALSE, manualValue := manualVoltage);
-    ASSERT_NEAR(3.0, pi.out, 0.0, 'track wins');
-    (* AUTO at zero error from the tracked 3 V, decelerating with a 5 V step at 1 V/s *)
-    FOR i := 1 TO 4 DO
-        pi(track := FALSE, decelerating := TRUE, decelStep := 5.0, decelRate := 1.0,
-           manualValue := manualVoltage);
-    END_FOR
-    ASSERT_NEAR(3.2, pi.out, 0.0001, '3 V + 4 x 0.05 V of the step');
+    pi(track := TRUE, trackValue := 3.0, manual := FALSE, feedForward := 2.5,
+       manualValue := manualVoltage);
+    ASSERT_NEAR(3.0, pi.out, 0.0, 'track wins over the feed-forward');
+    (* the integrator holds 3.0 - 2.5 = 0.5 V; the feed-forward rises to 4 V *)
+    pi(track := FALSE, feedForward := 4.0, manualValue := manualVoltage);
+    ASSERT_NEAR(4.5, pi.out, 0.0001, 'AUTO: FF 4 V + the integral 0.5 V');
+    pi(feedForward := 12.0, manualValue := manualVoltage);
+    ASSERT_NEAR(10.0, pi.out, 0.0, 'clamped at outMax');
+    (* anti-windup: I was clamped to outMax - P - FF = -2 V; at FF 4 V the output is 2 V *)
+    pi(feedForward := 4.0, manualValue := manualVoltage);
+    ASSERT_NEAR(2.0, pi.out, 0.0001, 'the integral was clamped to the headroom');
+END_FUNCTION_BLOCK
+
+
+(* Open loop holds the last output on the first call (I := out - FF), then follows the
+   feed-forward with the integral frozen; an error no longer acts. *)
+{attribute 'test'}
+FUNCTION_BLOCK TestTensionPIOpenLoopHoldsThenFollowsTheFeedForward
+VAR
+    pi : FB_TensionPI;
+    manualVoltage : REAL;
+END_VAR
+    pi(setpoint := 900.0, actual := 800.0, sampleTime := T#50ms, kp := 0.001, ki := 2.0,
+       feedForward := 3.0, manualValue := manualVoltage);
+    (* P 0.1 V + one integral step 0.01 V + FF 3 V *)
+    ASSERT_NEAR(3.11, pi.out, 0.0001, 'AUTO');
+    pi(actual := 0.0, openLoop := TRUE, manualValue := manualVoltage);
+    ASSERT_NEAR(3.11, pi.out, 0.0001, 'the first bad sample: the output held');
+    pi(actual := 0.0, openLoop := TRUE, feedForward := 4.0, manualValue := manualVoltage);
+    ASSERT_NEAR(4.11, pi.out, 0.0001, 'then FF + the frozen integral 0.11 V');
+    pi(actual := 800.0, openLoop := FALSE, feedForward := 4.0, manualValue := manualVoltage);
+    (* back in AUTO: P 0.1 V + I (0.11 + 0.01) V + FF 4 V *)
+    ASSERT_NEAR(4.22, pi.out, 0.0001, 'AUTO again from the frozen integral');
 END_FUNCTION_BLOCK
