@@ -175,10 +175,12 @@ def _interval(view: TaskView) -> str:
     return f"{ms:g}ms"
 
 
-def render(snapshot: Snapshot) -> Any:
+def render(snapshot: Snapshot, height: Optional[int] = None) -> Any:
     """The monitor's screen for a snapshot: a header line, the task table (settings and
     state), the scan-time table, the HMI variables with trends, the scenario step and the
-    problems in red."""
+    problems in red. With `height` (a full screen's rows) the HMI table gets the rows the
+    rest leaves, and says how many variables it could not show, so the verdict and the
+    keys at the bottom are never cut off."""
     from rich.console import Group
     from rich.table import Table
     from rich.text import Text
@@ -227,12 +229,20 @@ def render(snapshot: Snapshot) -> Any:
             hmi.add_column("", no_wrap=True)
             hmi.add_column("trend", no_wrap=True, style="cyan")
         rows = list(snapshot.hmi)
-        for left, right in zip(rows[:half], rows[half:] + [None] * (2 * half - len(rows))):
+        pairs = list(zip(rows[:half], rows[half:] + [None] * (2 * half - len(rows))))
+        room = None if height is None else height - _rows_besides_hmi(snapshot) - 1
+        if room is not None and room < len(pairs):
+            pairs = pairs[:max(room - 1, 0)]
+        for left, right in pairs:
             cells = _hmi_cells(left)
             if len(snapshot.hmi) > 1:
                 cells += _hmi_cells(right) if right is not None else ["", "", "", ""]
             hmi.add_row(*cells)
         parts.append(hmi)
+        shown = sum(1 for pair in pairs for view in pair if view is not None)
+        if shown < len(rows):
+            parts.append(Text(f"... {len(rows) - shown} more HMI variables (a taller "
+                              "terminal shows them)", style="dim"))
     if snapshot.step:
         parts.append(Text(snapshot.step, overflow="ellipsis", no_wrap=True))
     if snapshot.verdict:           # wrapped, not cut: its last word is the verdict
@@ -249,6 +259,14 @@ def render(snapshot: Snapshot) -> Any:
     if snapshot.keys:
         parts.append(Text("q quit   space pause   + faster   - slower", style="dim"))
     return Group(*parts)
+
+
+def _rows_besides_hmi(snapshot: Snapshot) -> int:
+    """The screen rows everything but the HMI table takes: the header, both task tables,
+    and the lines below (the verdict counted as two: it wraps on 80 columns)."""
+    below = (bool(snapshot.step) + 2 * bool(snapshot.verdict) + bool(snapshot.forced)
+             + len(snapshot.log) + len(snapshot.problems) + bool(snapshot.keys))
+    return 1 + (1 + len(snapshot.tasks)) + (2 + len(snapshot.tasks)) + below
 
 
 def _hmi_cells(view: HmiView) -> list[str]:
@@ -335,7 +353,7 @@ def _draw_screen(out: TextIO, snapshots: Any) -> None:
             snapshot = snapshots.recv()
             if snapshot is None:
                 break
-            live.update(render(snapshot), refresh=True)
+            live.update(render(snapshot, live.console.size.height), refresh=True)
 
 
 class _Screen:
@@ -365,7 +383,7 @@ class _Screen:
         if self.process is not None:
             self.send.send(snapshot)
         else:
-            self.live.update(render(snapshot), refresh=True)
+            self.live.update(render(snapshot, self.live.console.size.height), refresh=True)
 
     def close(self) -> None:
         """Leave the full-screen view (the terminal is as it was)."""

@@ -173,7 +173,7 @@ class PlantRunner:
     def _diverged(self, exc: "NotANumber") -> PlcFault:
         """The fault of a plant whose signal became NaN: its state diverged."""
         name = getattr(self.plant, "label", None) or type(self.plant).__name__
-        return PlcFault(f"the plant {name} gave {exc.where} = NaN at t = "
+        return PlcFault(f"the plant {name} gave {exc.where} = {exc.value} at t = "
                         f"{self.integrator.t:g} s: its state diverged (a step too long "
                         "for the model, or parameters, ranges or inputs it cannot "
                         "compute with)", self.coupling.origin)

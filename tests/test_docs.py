@@ -300,7 +300,8 @@ def test_a_page_is_read_into_commands_outputs_and_markers(tmp_path: Path) -> Non
 def test_the_harness_fails_on_the_snippets_that_once_were_wrong(tmp_path: Path) -> None:
     """The two snippets a new user found broken, as the README had them: a program file
     the repository does not have, and a Python API example naming an instance the
-    winder does not have. Both must fail here, naming their lines."""
+    program does not have (the winder's then, the tank's here: the winder now needs its
+    project's library to load at all). Both must fail here, naming their lines."""
     page = tmp_path / "old.md"
     page.write_text(textwrap.dedent("""\
         ```console
@@ -311,7 +312,7 @@ def test_the_harness_fails_on_the_snippets_that_once_were_wrong(tmp_path: Path) 
         ```python
         from st_runtime import load
 
-        prog = load(["programs/winder"])
+        prog = load(["programs/tank"])
         prog.scan()
         main = prog.instance("Main")
         ```

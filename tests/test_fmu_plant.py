@@ -157,7 +157,8 @@ def assert_traces_match(got, expected, tolerance: float) -> None:
 def machine_of(folder: Path) -> tuple:
     """The project's machine, built in this process as `stplc run` builds it."""
     loaded = load_project(folder / "stplc.toml")
-    program = load(loaded.sources, timing="virtual", profile=loaded.cpu)
+    program = load(loaded.sources, timing="virtual", profile=loaded.cpu,
+                   libraries=loaded.libraries)
     return loaded, Machine(program, loaded.coupling(program))
 
 

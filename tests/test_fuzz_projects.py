@@ -160,7 +160,18 @@ def test_the_toml_writer_reads_back_as_every_repository_file():
     assert len(files) > 20
     for path in files:
         data = parse_toml(path.read_text(encoding="utf-8"))
-        assert parse_toml(dump_toml(data)) == data, path
+        assert same_toml(parse_toml(dump_toml(data)), data), path
+
+
+def same_toml(a, b) -> bool:
+    """Equal TOML data, where nan equals nan (a scenario may write nan on purpose)."""
+    if isinstance(a, float) and isinstance(b, float) and a != a and b != b:
+        return True
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(same_toml(a[k], b[k]) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(same_toml(x, y) for x, y in zip(a, b))
+    return type(a) is type(b) and a == b
 
 
 @pytest.mark.parametrize("text, ns", [

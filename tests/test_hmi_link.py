@@ -69,7 +69,8 @@ def winder(speed: float, brake_model: str = ""):
     if brake_model:
         project.plant["parameters"] = {**project.plant.get("parameters", {}),
                                        "brake_model": brake_model}
-    program = load(project.sources, timing="virtual", profile=project.cpu)
+    program = load(project.sources, timing="virtual", profile=project.cpu,
+                   libraries=project.libraries)
     program.task_model(speed=speed)
     return project, program, Machine(program, project.coupling(program))
 
@@ -107,9 +108,11 @@ def test_writes_land_at_the_next_scan_start_and_reads_see_whole_scans():
         exchange.write("GLOBALS.hmiTension", 1.0)
     exchange.write("GLOBALS.hmiTensionSetpoint", 2500.0)
     assert program.instance("GLOBALS").read("hmiTensionSetpoint") == 800.0   # not yet
-    machine.run(20_000_000)                     # the main task scans: applied and clamped
-    assert program.instance("GLOBALS").read("hmiTensionSetpoint") == 1800.0
-    assert exchange.read("GLOBALS.hmiTensionSetpoint") == 1800.0
+    # The main task scans: applied, clamped to the setpoint's 100..1500 N (hmi.st) and
+    # written back.
+    machine.run(20_000_000)
+    assert program.instance("GLOBALS").read("hmiTensionSetpoint") == 1500.0
+    assert exchange.read("GLOBALS.hmiTensionSetpoint") == 1500.0
     assert exchange.stats.writes_applied == 1 and exchange.stats.writes_refused == 1
 
 

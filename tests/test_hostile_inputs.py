@@ -256,7 +256,7 @@ def test_project_mistakes_the_fuzz_test_found_are_located(tmp_path, capsys, comm
      "stplc.toml: error: [tasks.Control] watchdog '['T#50ms']' is not a duration"),
     ('period = "T#10ms"', 'period = { value = "T#10ms" }',
      "stplc.toml: error: [trace] period '{'value': 'T#10ms'}' is not a duration"),
-    ('"machine_control.st", "configuration.st",', '"machine_control.st",',
+    ('"configuration.st", ', '',
      "error: [plant] task 'Interrupt': the program declares no CONFIGURATION"),
 ])
 def test_winder_project_mistakes_the_fuzz_test_found_are_located(tmp_path, capsys, old, new,
@@ -285,15 +285,17 @@ def test_a_plant_whose_outputs_fail_at_the_initial_state_is_a_located_fault(tmp_
 def test_a_plant_driven_to_nan_is_a_fault_at_its_table_not_an_ad_converter_error(tmp_path,
                                                                                 capsys):
     """The brake's D/A range widened a million times: the E/P is driven far past what
-    the model holds, the state diverges, and the A/D has no reading for NaN."""
+    the model holds, the state diverges, and the input channels have no reading for it:
+    the A/D none for NaN, the unwind's encoder none for an infinite position (which of
+    them meets the diverged state first is the plant's business; the fault names it)."""
     folder = edited(tmp_path, WINDER, "stplc.toml", "range = [0.0, 10.0]",
                     "range = [0.0, 10000000.0]")
     plant_line = next(n for n, line in enumerate((folder / "stplc.toml").read_text()
                                                  .splitlines(), 1) if line == "[plant]")
     status, text = run(capsys, "test", str(folder / "scenarios" / "accelerate.toml"))
     assert status == 1, text[-600:]
-    assert f"stplc.toml:{plant_line}:1: fault: the plant Winder gave %IW0 (signal 't1') = " \
-           "NaN at t = " in text and "its state diverged" in text
+    assert f"stplc.toml:{plant_line}:1: fault: the plant Winder gave %IW" in text \
+        and "its state diverged" in text, text[-600:]
 
 
 @pytest.mark.parametrize("init", ["7", "x"])

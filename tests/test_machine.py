@@ -33,15 +33,23 @@ def test_the_winder_runs_with_its_plant_and_traces_the_design_columns(tmp_path):
                           "plant.v2ref", "plant.V"]
     assert len(rows) == 200 and rows[1][0] == 0.01
     col = {name: i for i, name in enumerate(header)}
-    # The regulator starts in emergency stop (its E-stop input is not healthy): full brake
-    # in its first scan, which the plant sees from the next interrupt on.
-    assert rows[1][col["plant.V"]] == 10.0 and rows[1][col["%QW0"]] == 32767
+    # The regulator starts in emergency stop (its E-stop input is not healthy), at
+    # standstill: its first scan moves the brake from 0 V towards the 2 V hold at 1 V/s
+    # (hmi.st), 0.05 V in its 50 ms, 164 counts of the D/A's 0..32767 for 0..10 V. The
+    # scan (about 11 ms modelled on the paper-plc) is longer than the 10 ms interrupt
+    # period: the interrupt at 10 ms preempts it before it writes %QW0, and the plant sees
+    # the voltage from the interrupt at 20 ms on.
+    first_counts = round(0.05 / 10.0 * 32767)
+    assert (rows[1][col["plant.V"]], rows[1][col["%QW0"]]) == (0.0, 0)
+    assert rows[2][col["%QW0"]] == first_counts == 164
+    assert rows[2][col["plant.V"]] == pytest.approx(first_counts * 10.0 / 32767)
     # The D/A holds what the 50 ms regulator wrote: the E/P voltage only changes at the
     # interrupt after a regulator scan (a zero-order hold, a stair step).
     volts = [row[col["plant.V"]] for row in rows]
-    assert all(i % 5 == 1 for i in range(1, len(volts)) if volts[i] != volts[i - 1])
+    changes = [i for i in range(1, len(volts)) if volts[i] != volts[i - 1]]
+    assert changes[:3] == [2, 7, 12] and all(i % 5 == 2 for i in changes)
     # The E/P lag (tau = 3 s) moves the pressure towards K_EP * V.
-    assert rows[5][col["plant.p"]] > rows[1][col["plant.p"]] > 0
+    assert rows[6][col["plant.p"]] > rows[2][col["plant.p"]] > 0
 
 
 def test_virtual_runs_give_byte_identical_traces(tmp_path):
@@ -90,10 +98,10 @@ def test_the_d_a_holds_between_regulator_writes_and_the_a_d_is_sampled(tmp_path)
     (('substeps = 1', 'substeps = true'), "[plant] substeps must be a whole number"),
     (('[tasks.Control]', '[tasks.Nope]'), "[tasks.Nope]: the configuration has no task 'Nope'"),
     (('"eng.%IW0", "eng.%QW0"', '"%IW99999"'), "[trace] signals: %IW99999 is outside"),
-    (('"GLOBALS.hmiReadyToStart"]\n# what an HMI connected over OPC UA may write (the rest '
-      'is read-only)\nwritable = [',
-      '"GLOBALS.hmiReadyToStart", "GLOBALS.TENSION_SP_MAX"]\n# what an HMI may write\n'
-      'writable = ["GLOBALS.TENSION_SP_MAX", '),
+    (('"]\n# what an HMI connected over OPC UA may write (the rest is read-only)\n'
+      'writable = [',
+      '", "GLOBALS.TENSION_SP_MAX"]\n# what an HMI may write\nwritable = '
+      '["GLOBALS.TENSION_SP_MAX", '),
      "[hmi] writable: 'GLOBALS.TENSION_SP_MAX' is a CONSTANT"),
 ])
 def test_project_mistakes_name_the_file_and_entry(tmp_path, stplc_here, edit, message):
@@ -158,15 +166,20 @@ def test_the_st_regulator_holds_the_simulated_web_at_its_setpoint():
     from st_runtime.project import find_project
 
     project = load_project(find_project(str(WINDER)))
-    program = load(project.sources, timing="virtual", profile=project.cpu)
+    program = load(project.sources, timing="virtual", profile=project.cpu,
+                   libraries=project.libraries)
     machine = Machine(program, project.coupling(program))
     desk = program.image.field
     desk.set_input("%IX8.0", True)      # AUTO allowed
     desk.set_input("%IX8.2", True)      # E-stop circuit healthy
     machine.run(10_000_000_000)         # leave the power-up E-stop, brake to its hold
     g = program.instance("GLOBALS")
-    g.write("hmiRun", True)             # run pressed: the S-curve accelerates the windup
-    machine.run(100_000_000_000)
+    g.write("hmiRun", True)             # run pressed: the line ramp accelerates the windup
+    # To 25 m/s at no more than the roll's inertia allows: 0.9 of the 800 N setpoint from
+    # J·a/R² (roll.st), 0.154 m/s² at the full roll's 1.2 m until the radius is measured,
+    # 0.25 m/s² at the roll's 0.9 m: over 100 s, and at top speed by about 116 s (the
+    # production run's header). Steady state from 125 s: look at 150 s.
+    machine.run(140_000_000_000)
     assert g.dump()["hmiMachineState"] == "Running" and g.dump()["hmiRegulatorMode"] == "Auto"
     assert abs(machine.plant_values["v2"] - 25.0) < 0.2
     assert abs(machine.plant_values["t1"] - 800.0) < 10.0      # the setpoint, N
@@ -191,7 +204,10 @@ def test_hmi_variables_must_exist_and_a_link_delay_is_a_pure_delay(tmp_path, stp
     assert r.returncode == 0, r.stderr
     header, rows = read_csv(str(trace))
     volts = [row[header.index("plant.V")] for row in rows]
-    assert volts[:4] == [0.0, 0.0, 0.0, 0.0] and volts[4] == 10.0   # 10 ms later + 30 ms link
+    # The first scan's 0.05 V of the standstill hold reaches the D/A after the interrupt at
+    # 10 ms (the scan is longer than 10 ms), the plant 20 ms after the scan's start, and
+    # 30 ms later over the link.
+    assert volts[:5] == [0.0] * 5 and volts[5] == pytest.approx(164 * 10.0 / 32767)
 
 
 def test_memory_stays_bounded_on_long_runs(tmp_path):
@@ -202,7 +218,8 @@ def test_memory_stays_bounded_on_long_runs(tmp_path):
     from st_runtime.trace import TraceRecorder
 
     project = load_project(find_project(str(WINDER)))
-    program = load(project.sources, timing="virtual", profile=project.cpu)
+    program = load(project.sources, timing="virtual", profile=project.cpu,
+                   libraries=project.libraries)
     machine = Machine(program, project.coupling(program))
     machine.trace = TraceRecorder(str(tmp_path / "long.csv"), machine.columns(), 10_000_000)
     machine.run(30_000_000_000)                 # warm up: 30 s of virtual time
@@ -242,7 +259,8 @@ def test_realtime_run_of_a_plant_project_is_paced_on_the_wall_clock(tmp_path):
 
 def test_the_task_model_refuses_a_second_mode():
     project = load_project(WINDER / "stplc.toml")
-    program = load(project.sources, timing="virtual", profile=project.cpu)
+    program = load(project.sources, timing="virtual", profile=project.cpu,
+                   libraries=project.libraries)
     program.task_model()                                 # built in virtual time
     assert program.task_model(realtime=False) is program.task_model()
     with pytest.raises(ValueError, match="built for virtual time"):
@@ -250,8 +268,10 @@ def test_the_task_model_refuses_a_second_mode():
 
 
 def test_writing_a_real_from_python_rounds_it_to_single_precision():
-    program = load([str(WINDER / name) for name in ("tension_regulator.st", "hmi.st",
-                    "machine_control.st", "configuration.st")], timing="virtual")
+    project = load_project(WINDER / "stplc.toml")
+    program = load([str(WINDER / name) for name in (
+        "signals.st", "roll.st", "tension_regulator.st", "hmi.st", "machine_control.st",
+        "configuration.st")], timing="virtual", libraries=project.libraries)
     g = program.instance("GLOBALS")
     g.write("parTensionKp", 0.1)
     assert g.read("parTensionKp") == 0.10000000149011612       # the REAL nearest 0.1

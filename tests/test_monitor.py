@@ -23,6 +23,18 @@ GOLDEN = ROOT / "tests" / "golden" / "monitor"
 WINDER = ROOT / "programs" / "winder"
 
 
+def default_scenario_s() -> int:
+    """The duration of the run `stplc monitor programs/winder` makes, s: its default
+    scenario's (the project's [project] scenario)."""
+    import tomllib
+
+    project = tomllib.loads((WINDER / "stplc.toml").read_text())["project"]
+    scenario = tomllib.loads((WINDER / project["scenario"]).read_text())["scenario"]
+    duration = scenario["duration"]
+    assert duration.startswith("T#") and duration.endswith("s") and duration[2:-1].isdigit()
+    return int(duration[2:-1])
+
+
 def stplc(*args: str, **kw) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "st_runtime", *args], capture_output=True,
                           text=True, cwd=ROOT, **kw)
@@ -113,33 +125,76 @@ def winder_machine():
     from st_runtime.runtime.program import load
 
     project = load_project(WINDER / "stplc.toml")
-    program = load(project.sources, timing="virtual", profile=project.cpu)
+    program = load(project.sources, timing="virtual", profile=project.cpu,
+                   libraries=project.libraries)
     program.task_model()
     return project, program, Machine(program, project.coupling(program))
 
 
 # The winder's modelled scan times, derived from the cost model rather than recorded:
 # docs/tasks.md's `paper-plc` profile (the project's [cpu]) charges 20 µs a statement,
-# 40 µs more for each call in it (standard functions and conversions included), 5 µs for
-# each located variable copied to or from the image and 500 µs a scan. The statements
-# each scan executes are counted by hand in programs/winder/*.st, on the path this run
-# takes: nothing sets the E-stop circuit input %IX8.2, so the regulator stays in EStop,
-# tracking the full-brake voltage. (statements, calls) of each POU body in one scan:
+# 40 µs more for each call in it (standard functions and conversions included; a standard
+# FB, or a library's native one, costs its call alone), 5 µs for each located variable
+# copied to or from the image and 500 µs a scan. An IF or a CASE is one statement, with
+# the calls of all its conditions; the statements of the branch it takes count their own.
+# The statements each scan executes are counted by hand in programs/winder/*.st (and the
+# Tc2_System library's tasks.st, which F_TaskCycleTime calls), on the path this run
+# takes: nothing sets the E-stop circuit input %IX8.2, so the regulator stays in its
+# E-stop at standstill, where the brake ramps to its standstill hold; the line ramp is
+# at rest on its 0 m/s target. (statements, calls) of each POU body in one scan:
 PAPER_PLC_US = {"statement": 20.0, "call": 40.0, "located": 5.0, "scan": 500.0}
 CONTROL_SCAN_PATH = {
-    "TensionControl: control(...) (1 call), two assignments": (3, 1),
-    "FB_TensionControl: 34 statements at its top level, 3 inside the taken branches; "
-    "calls: TIME_TO_REAL, 4 FB_AnalogIn, TON, 2 FB_RateLimiter, FB_TensionPI and SEL, "
-    "ABS, FB_AnalogOut, TON and ABS": (37, 14),
-    "FB_AnalogIn x 4: IF, LIMIT, value (2 DINT_TO_REAL), fault": (4 * 4, 4 * 3),
-    "FB_RateLimiter x 2 (setpointRamp, holdRamp), tracking: IF, out := trackValue": (2 * 2, 0),
-    "FB_TensionPI in track: ts (MAX, TIME_TO_REAL), error, pTerm, decelFF(SEL), ff, "
-    "IF track (LIMIT), IF track OR manual, manualLast": (10, 5),
-    "FB_RateLimiter decelFF, ramping: IF, maxStep (MAX, MAX, TIME_TO_REAL), out (LIMIT)": (3, 4),
-    "FB_AnalogOut: IF, LIMIT, raw (REAL_TO_INT, DINT_TO_REAL)": (3, 3),
+    "TensionControl: 8 input copies, IF cycleTime, control(...), 5 output copies, "
+    "gStatus, F_ShowStatus(...)": (17, 2),
+    "F_ShowStatus: 24 assignments": (24, 0),
+    "FB_TensionControl: 105 statements at its top level and 11 in the branches taken (IF "
+    "NOT moving, IF eStop, the IFs that drop runArmed, arm it and drop running, IF NOT "
+    "bRun, CASE EStop's two, IF stopKind = EStop, ELSIF holdActive, ELSE Auto); calls: "
+    "26 FBs (4 FB_AnalogIn, the encoder, 3 FB_LowPass, 7 TON, the tension sensor, the "
+    "ramp limits, the line ramp, the diameter, 2 FB_RateLimiter, the feed-forward, the "
+    "PI, 2 FB_AnalogOut, the alarm word), F_RollInertia, 7 ABS, 5 SEL, 3 MAX and "
+    "TIME_TO_REAL": (116, 43),
+    "FB_AnalogIn x 4: IF, rawClamped (LIMIT), value (2 DINT_TO_REAL), fault": (4 * 4, 4 * 3),
+    "FB_EncoderSpeed, counting: ts (TIME_TO_REAL), IF, delta (2 UINT_TO_DINT), IF wrap, "
+    "rawSpeed (DINT_TO_REAL), filter(...), speed, countLast, started": (9, 5),
+    "FB_LowPass x 6 (the encoder's, pressureModel, speedModel, lineAccel, the tension "
+    "sensor's, the feed-forward's): ts (TIME_TO_REAL), IF, y": (6 * 3, 6 * 1),
+    "F_RollInertia: r2, c2, the inertia (MAX)": (3, 1),
+    "FB_TensionSensor: sampleGood (ABS), IF sampleGood: lastGood, filter(...), started; "
+    "value, implausible (2 ABS, MAX), badTimer, implausibleTimer, fault": (10, 7),
+    "FB_RampLimits: torqueMax, damping, perAccel, held (a MAX each but the first), accel, "
+    "decel, tripDecel, eStopDecel (a LIMIT each), jerk (LIMIT, MIN), jerkUp (LIMIT, LN, "
+    "2 MAX)": (10, 13),
+    "FB_LineRamp at rest on its target: ts (TIME_TO_REAL), IF reset, jerk (MAX), step, "
+    "IF upwards: towards, bound (MAX); gap, b, reachable (SQRT), b (LIMIT, 2 MIN, MAX), "
+    "IF it lands (2 ABS): speed, accel (MAX)": (14, 11),
+    "FB_DiameterCalc, not measuring: IF, radius (LIMIT)": (2, 1),
+    "FB_RateLimiter setpointRamp, tracking: IF, out": (2, 0),
+    "FB_BrakeFeedForward: ts (TIME_TO_REAL), accelFilter(...), accel, gain, perAccel "
+    "(MAX), torque, voltage, IF: voltage, accelLast": (10, 3),
+    "FB_RateLimiter holdRamp, ramping: IF, maxStep (2 MAX, TIME_TO_REAL), out (LIMIT)":
+        (3, 4),
+    "FB_TensionPI in track: ts (MAX, TIME_TO_REAL), error, pTerm, IF track: out (LIMIT); "
+    "IF track OR manual: integral; manualLast, openLoopLast": (9, 3),
+    "FB_AnalogOut x 2: IF, IF value >= engMin: clamped (MIN); raw (REAL_TO_INT, "
+    "DINT_TO_REAL)": (2 * 4, 2 * 3),
+    "FB_AlarmWord: acked, alarms, IF ack, alarms, acked": (5, 0),
 }
-CONTROL_LOCATED = 6            # %IW0 %IW2 %IW4 %IW6 %IX8.2 %QW0 of TensionControl
-FIRST_SCAN_STATEMENTS = 2      # IF NOT initDone THEN speedLast := ...; initDone := TRUE;
+# What the first scan does besides: (statements, calls)
+FIRST_SCAN_PATH = {
+    "TensionControl: cycleTime := F_TaskCycleTime() (the task's period, taken once)": (1, 1),
+    "F_TaskCycleTime: the period (UDINT_TO_TIME, GETCURTASKINDEXEX)": (1, 2),
+    "Tc2_System: GETCURTASKINDEXEX (STPLC_CURRENT_TASK), STPLC_CURRENT_TASK: fbTask(), "
+    "IF, the 5 fields of the task's _TaskInfo, the result": (1 + 8, 1 + 1),
+    "FB_TensionControl, IF NOT initDone: pressureModel and speedModel reset (2 FB_LowPass "
+    "bodies), initDone": (3 + 2 * 3, 2 + 2 * 1),
+    "FB_DiameterCalc's first call: filter reset to the full roll (an FB_LowPass), "
+    "measured, started": (3 + 3, 1 + 1),
+    "FB_EncoderSpeed's first call, without a count before it: ts, IF, countLast, started, "
+    "and no filter": (-5 - 3, -4 - 1),
+}
+CONTROL_LOCATED = 13       # TensionControl: %IW0 %IW2 %IW4 %IW6 %IW16 %IW20 %IW22 %IX8.2,
+                           # %QW0 %QW2 %QX8.0 %QX8.1 %QX8.3
 # SimulationTick: 4 statements, and the `phase := 0` of every fifth interrupt.
 INTERRUPT_STATEMENTS = (4, 5)
 
@@ -164,18 +219,23 @@ def test_the_snapshot_of_a_virtual_run_shows_tasks_hmi_units_and_enum_names():
     assert (interrupt.cycles, control.cycles, main.cycles) == (200, 40, 100)
     statements = sum(s for s, _ in CONTROL_SCAN_PATH.values())
     calls = sum(c for _, c in CONTROL_SCAN_PATH.values())
+    more_statements = sum(s for s, _ in FIRST_SCAN_PATH.values())
+    more_calls = sum(c for _, c in FIRST_SCAN_PATH.values())
     steady = modelled_us(statements, calls, CONTROL_LOCATED)
-    first = modelled_us(statements + FIRST_SCAN_STATEMENTS, calls, CONTROL_LOCATED)
-    assert (statements, calls, steady, first) == (76, 39, 3610.0, 3650.0)
-    # The Control scans (at most 3.65 ms) end before the next interrupt (10 ms later):
-    # nothing preempts them, so their time is their own.
-    assert (control.min_us, control.max_us, control.own_max_us) == (steady, first, first)
-    assert control.watchdog_margin_us == 50_000 - first          # [tasks.Control] watchdog
+    first = modelled_us(statements + more_statements, calls + more_calls, CONTROL_LOCATED)
+    assert (statements, calls, steady, first) == (276, 117, 10765.0, 11365.0)
     quiet, resetting = (modelled_us(n) for n in INTERRUPT_STATEMENTS)
     assert (interrupt.min_us, interrupt.max_us) == (quiet, resetting) == (580.0, 600.0)
+    # The Control scans (10.8 ms and more) are longer than the interrupt's 10 ms period:
+    # the interrupt 10 ms after each scan's start (not a fifth one: 4 statements)
+    # preempts it once, and its scan time is its own and that interrupt's.
+    assert (control.min_us, control.max_us, control.own_max_us) == \
+        (steady + quiet, first + quiet, first)
+    assert control.watchdog_margin_us == 50_000 - (first + quiet)   # [tasks.Control] watchdog
     # Control falls due with an interrupt (phase 0, 4 statements) and starts after it.
     assert control.jitter_min_us == control.jitter_max_us == quiet
-    assert 0.0 < control.load_share < 0.1
+    # Its own time over the 2 s: the first scan and 39 more.
+    assert control.load_share == pytest.approx((first + 39 * steady) / 2e6)
     hmi_by_name = {h.name: h for h in shot.hmi}
     assert hmi_by_name["GLOBALS.hmiTension"].unit == "N"
     assert hmi_by_name["GLOBALS.hmiMachineState"].value == "EStop"   # an enum by its name
@@ -412,11 +472,12 @@ def test_a_pause_does_not_catch_up_and_q_reports_the_time_shown(tmp_path):
     showed (it reported 0 s for a scenario's run)."""
     import re
 
-    header = re.compile(r"t = ([\d.]+) s / 200 s")
+    duration = default_scenario_s()
+    header = re.compile(rf"t = ([\d.]+) s / {duration} s")
     paused_at: list[float] = []
 
     def paused(text: str) -> bool:
-        found = re.search(r"t = ([\d.]+) s / 200 s[^\n]*PAUSED", text)
+        found = re.search(rf"t = ([\d.]+) s / {duration} s[^\n]*PAUSED", text)
         if found:
             paused_at.append(float(found.group(1)))
         return bool(found)
@@ -438,7 +499,7 @@ def test_a_pause_does_not_catch_up_and_q_reports_the_time_shown(tmp_path):
     unpaused_s = sent[-1] - sent[2]
     assert paused_at[-1] <= quit_at < paused_at[-1] + 10.0 * (unpaused_s + 1.0), \
         (paused_at[-1], quit_at, unpaused_s)
-    assert f"stopped at {quit_at:g} s of its 200 s, not checked" in text
+    assert f"stopped at {quit_at:g} s of its {duration} s, not checked" in text
 
 
 @pytest.mark.parametrize("cols", [80, 100])
@@ -451,4 +512,5 @@ def test_the_final_screen_shows_the_whole_verdict(cols):
     text = _plain(screen)
     assert status == 0, text[-2000:]
     final = text[:text.rfind("the run has ended")]
-    assert re.search(r"\):\s+passed,\s+200\s+s\s+of\s+virtual\s+time", final), final[-1500:]
+    assert re.search(rf"\):\s+passed,\s+{default_scenario_s()}\s+s\s+of\s+virtual\s+time",
+                     final), final[-1500:]

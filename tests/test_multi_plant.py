@@ -31,7 +31,8 @@ def stplc(*args: str) -> subprocess.CompletedProcess:
 
 def machine_of(folder=PROJECT):
     project = load_project(folder / "stplc.toml")
-    program = load(project.sources, timing="virtual", profile=project.cpu)
+    program = load(project.sources, timing="virtual", profile=project.cpu,
+                   libraries=project.libraries)
     return project, Machine(program, project.couplings(program))
 
 
@@ -179,7 +180,8 @@ def test_a_scenario_naming_a_plant_the_project_lacks_is_located(tmp_path):
 def test_one_unnamed_plant_keeps_its_signal_names():
     project = load_project(ROOT / "tests" / "equations_plant" / "stplc.toml")
     assert list(project.plants) == [""] and not project.named_plants()
-    program = load(project.sources, timing="virtual", profile=project.cpu)
+    program = load(project.sources, timing="virtual", profile=project.cpu,
+                   libraries=project.libraries)
     machine = Machine(program, project.coupling(program))
     assert [name for name, _ in machine.columns()] == ["plant.h", "plant.pump"]
     with pytest.raises(ProjectError):

@@ -20,6 +20,7 @@ Numeric oracles, all at dt = 10 ms, the paper's interrupt period:
 from __future__ import annotations
 
 import re
+import shutil
 
 import numpy as np
 import pytest
@@ -310,24 +311,45 @@ WINDER = ROOT / "programs" / "winder"
 PRODUCTION_RUN = WINDER / "scenarios" / "production_run.toml"
 
 
+def replaced(path, old: str, new: str) -> None:
+    """`old`, which must be in the file once, replaced by `new`."""
+    text = path.read_text(encoding="utf-8")
+    assert text.count(old) == 1, (path, old)
+    path.write_text(text.replace(old, new), encoding="utf-8")
+
+
 @pytest.fixture(scope="module")
 def both_configurations(tmp_path_factory):
     """The default production run (its signals are all HMI variables) on the machine's
-    configuration (Python plant, regulator in its 50 ms task) and on the paper's
-    (plant in ST in the 10 ms interrupt, the regulator every 5th interrupt). The ST
-    plant is the paper's model, so the Python plant runs the paper's motor-like brake
-    here, not the project's friction brake."""
+    configuration (Python plant, regulator in its 50 ms task) and on the paper's (plant
+    in ST in the 10 ms interrupt, the regulator in its own 50 ms task), like with like:
+    the ST plant is the paper's model, so the Python plant runs the paper's motor-like
+    brake and elastic web here, and neither the windup's holding brake nor the load
+    cell card's input filter, which the ST simulation does not have. Both run on the
+    `default` CPU profile: on the paper-plc the paper method's Control scan ends within
+    a fraction of a millisecond of the interrupt 20 ms after its start (behind the
+    sampling interrupt's 4.8 ms, over 10 ms of its own and one 3.9 ms interrupt), and
+    some of its outputs reach the plant one interrupt later than the machine
+    configuration's: that would compare the task timing, not the plants."""
     from st_runtime.scenario import run_scenario
 
-    text = PRODUCTION_RUN.read_text(encoding="utf-8")
+    copy = tmp_path_factory.mktemp("like_with_like") / "winder"
+    shutil.copytree(WINDER, copy)
+    project, paper = copy / "stplc.toml", copy / "paper_method" / "stplc.toml"
+    replaced(project, "windup_brake = true", "windup_brake = false")
+    replaced(project, '[[digital_outputs]]\naddress = "%QX8.3"\nsignal = "brake2"\n', "")
+    replaced(project, "filter = 0.02", "filter = 0.0")
+    for path in (project, paper):
+        replaced(path, 'profile = "paper-plc"', 'profile = "default"')
+    scenario = copy / "scenarios" / PRODUCTION_RUN.name
+    text = scenario.read_text(encoding="utf-8")
     assert text.count("[scenario]\n") == 1
-    paper_brake = tmp_path_factory.mktemp("paper_brake") / PRODUCTION_RUN.name
+    paper_brake = copy / "paper_brake.toml"
     paper_brake.write_text(text.replace(
         "[scenario]\n", '[scenario]\nplant_parameters = { brake_model = "motor", '
-        'web_model = "elastic" }\n'),
-        encoding="utf-8")
-    python_plant = run_scenario(paper_brake, project_dir=WINDER)
-    st_plant = run_scenario(PRODUCTION_RUN, project_dir=WINDER / "paper_method")
+        'web_model = "elastic" }\n'), encoding="utf-8")
+    python_plant = run_scenario(paper_brake, project_dir=copy)
+    st_plant = run_scenario(scenario, project_dir=copy / "paper_method")
     return python_plant, st_plant
 
 
@@ -336,10 +358,22 @@ def test_both_configurations_pass_the_production_run(both_configurations):
         assert result.passed, "\n".join(map(str, result.failures))
 
 
+def test_the_paper_method_as_shipped_passes_the_production_run():
+    """`stplc run programs/winder/paper_method`: the project's own CPU profile and
+    scenario."""
+    from st_runtime.scenario import run_scenario
+
+    result = run_scenario(PRODUCTION_RUN, project_dir=WINDER / "paper_method")
+    assert result.passed, "\n".join(map(str, result.failures))
+
+
 @pytest.mark.parametrize("signal, tolerance", [
-    # Measured: 0.37 N of tension over the whole run (acceleration, round-out, steady
-    # state, stop), 0.0015 m/s of speed, 1 mV of E/P command, 0.04 kPa of pressure.
-    ("GLOBALS.hmiTension", 1.0),          # N: 0.05 % of the 2000 N load cell range
+    # The ST plant computes in REAL, the Python plant in double (0.34 N apart in open loop
+    # over 100 s): the A/D counts they give the regulator differ by one count now and
+    # then, and the regulator carries that on. Bounds: 0.1 % of the 2000 N load cell's
+    # range, a few counts of the speed (30 m/s in 32767) and pressure (1000 kPa in 27648)
+    # channels, 5 mV of E/P command (16 counts of the D/A).
+    ("GLOBALS.hmiTension", 2.0),          # N
     ("GLOBALS.hmiSpeed", 0.005),          # m/s
     ("GLOBALS.hmiEPVoltage", 0.005),      # V
     ("GLOBALS.hmiPressure", 0.2),         # kPa
@@ -356,9 +390,12 @@ def test_the_st_plant_in_the_interrupt_tracks_the_python_plant(both_configuratio
 
 def test_the_interrupt_scan_time_is_reported_as_the_paper_did(tmp_path):
     """The paper's PLC needed 5 ms of the 10 ms interrupt for the simulation. With the
-    paper-plc cost profile the ST simulation takes about 3.9 ms, and the interrupts that
-    also run the regulator up to 8.9 ms (over a production run; about 8 ms in these
-    first 2 s): below the period, and the task table shows both."""
+    paper-plc cost profile the ST simulation alone runs in the interrupt (the S-curve and
+    one RK4 step, about 3.9 ms at standstill; the interrupts that also take the
+    regulator's sample convert the A/D counts as well), about the paper's 5 ms; the
+    regulator, over 10 ms of its own, no longer fits next to it and runs in its own 50 ms
+    Control task, preempted by the interrupt as in the paper's figure 2; the task table
+    shows all three tasks."""
     import json
     import subprocess
     import sys
@@ -368,9 +405,18 @@ def test_the_interrupt_scan_time_is_reported_as_the_paper_did(tmp_path):
                         "--duration", "2s", "--stats-json", str(stats)],
                        capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
-    assert "Interrupt" in r.stderr and "MainTask" in r.stderr
+    assert "Interrupt" in r.stderr and "Control" in r.stderr and "MainTask" in r.stderr
     tasks = {t["name"]: t for t in json.loads(stats.read_text())["tasks"]}
-    interrupt = tasks["Interrupt"]
-    assert interrupt["overruns"] == 0
-    assert 3000 <= interrupt["exec_min_us"] <= 5000       # the simulation alone
-    assert interrupt["exec_max_us"] <= 9000                # with the regulator
+    interrupt, control = tasks["Interrupt"], tasks["Control"]
+    assert interrupt["overruns"] == 0 and control["overruns"] == 0
+    assert interrupt["cycles"] == 200 and control["cycles"] == 40
+    # The simulation, every interrupt but the first (which only takes the first sample):
+    # about the paper's 5 ms, and never the regulator's 10 ms and more on top of it (the
+    # interrupt keeps 5 % of its period free, programs/winder/paper_method/scenarios).
+    assert 3000 <= interrupt["exec_mean_us"] <= 5000
+    assert interrupt["exec_max_us"] <= 9500
+    # The regulator starts after the sampling interrupt it falls due with; its scan time
+    # is its own and that of the interrupt that preempts it, within its period.
+    assert control["jitter_max_us"] <= interrupt["exec_max_us"]
+    inside = control["exec_max_us"] - control["own_max_us"]
+    assert interrupt["exec_min_us"] <= inside and control["exec_max_us"] < 50_000

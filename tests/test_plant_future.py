@@ -644,11 +644,12 @@ def test_the_web_model_is_not_a_tunable_parameter(paper):
         plant.check_parameters({"web_model": 1.0})
 
 
-def test_the_production_run_turns_no_roll_of_the_unwind_backwards_and_never_pushes(tmp_path):
-    """The project's default run (friction brake, slack web): after the stop the unwind
-    stands at exactly 0 m/s and the span never carries compression; the web goes slack
-    as the windup's drive backs off (the elastic span pushed the roll away backwards at
-    188 s instead, docs/winder.md)."""
+def test_the_production_run_turns_no_roll_backwards_and_never_slackens_the_web(tmp_path):
+    """The project's default run (friction brake, slack web, the windup's holding brake):
+    no roll ever turns backwards, the span never carries compression nor goes slack, and
+    after the stop the windup stands at exactly 0 m/s on its holding brake while the
+    unwind's brake holds the web's tension with at most a creep of millimetres per
+    second (the E/P ramping to its hold voltage lets it slip; docs/winder.md)."""
     from st_runtime.scenario import run_scenario
 
     winder = Path(__file__).resolve().parent.parent / "programs" / "winder"
@@ -657,13 +658,15 @@ def test_the_production_run_turns_no_roll_of_the_unwind_backwards_and_never_push
     scenario = tmp_path / "production_run.toml"
     assert text.count("\nrecord = [") == 1
     scenario.write_text(text.replace(
-        "\nrecord = [", '\nrecord = ["plant.v1", "plant.t1", "plant.slack", '), encoding="utf-8")
+        "\nrecord = [", '\nrecord = ["plant.v1", "plant.v2", "plant.t1", "plant.slack", '),
+        encoding="utf-8")
     result = run_scenario(scenario, project_dir=winder)
     assert result.passed, [str(f) for f in result.failures]
     times = np.array(result.times)
-    v1, t1, slack = (np.array(result.samples[f"plant.{name}"], dtype=float)
-                     for name in ("v1", "t1", "slack"))
-    assert v1.min() == 0.0 and t1.min() == 0.0
-    after_stop = times > 182.0
-    assert np.all(v1[after_stop] == 0.0) and np.all(slack[after_stop] > 0.0)
-    assert np.all(slack[times < 181.0] == 0.0)
+    v1, v2, t1, slack = (np.array(result.samples[f"plant.{name}"], dtype=float)
+                         for name in ("v1", "v2", "t1", "slack"))
+    assert v1.min() == 0.0 and v2.min() == 0.0 and t1.min() == 0.0
+    assert np.all(slack == 0.0)
+    at_rest = times > 246.0           # the stop from 170 s ends at about 244 s
+    assert np.all(v2[at_rest] == 0.0) and np.all(v1[at_rest] < 0.01)
+    assert np.all(t1[at_rest] > 400.0)

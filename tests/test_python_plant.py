@@ -33,7 +33,8 @@ def stplc(*args: str) -> subprocess.CompletedProcess:
 def machine_of(project_dir):
     """The project's machine, built in this process (as `stplc run` builds it)."""
     project = load_project(project_dir / "stplc.toml")
-    program = load(project.sources, timing="virtual", profile=project.cpu)
+    program = load(project.sources, timing="virtual", profile=project.cpu,
+                   libraries=project.libraries)
     coupling = project.coupling(program)
     return project, Machine(program, coupling)
 

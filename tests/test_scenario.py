@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -29,57 +30,88 @@ def test_the_winder_ships_its_verification_scenarios():
     """One scenario per verification run of the paper, and its future work."""
     names = {p.stem for p in SHIPPED}
     assert {"production_run", "accelerate", "scurve_round_out", "steady_state", "normal_stop",
-            "normal_stop_without_decel_step", "emergency_stop", "restart_interlock",
+            "normal_stop_without_feed_forward", "emergency_stop", "restart_interlock",
             "tension_change", "auto_manual_bumpless", "hmi_interface", "scan_times",
             "interrupt_scan_time", "low_speed_friction_brake", "operating_point_small_roll",
             "build_down"} <= names
 
 
 def test_the_winders_st_unit_tests_pass():
-    """The unit tests of its signal and regulator blocks (programs/winder/tests), loaded
-    with the regulator's source, as `stplc test programs/winder` runs them."""
-    from st_runtime.st_tests import run_files
+    """The unit tests of its signal, roll, regulator and supervision blocks
+    (programs/winder/tests), loaded with the project's sources and libraries, as `stplc
+    test programs/winder` runs them: all pass, and they are every FUNCTION_BLOCK the test
+    files mark {attribute 'test'} (read from the files' text, not from the discovery)."""
+    from st_runtime.project import load_project
+    from st_runtime.runtime.program import load
+    from st_runtime.st_tests import discover, run_test
 
-    sources = [WINDER / "tension_regulator.st", WINDER / "hmi.st",
-               *sorted((WINDER / "tests").glob("*.st"))]
-    outcomes = run_files([str(p) for p in sources])
+    project = load_project(WINDER / "stplc.toml")
+    program = load(project.sources, libraries=project.libraries)
+    outcomes = [run_test(program, test) for test in discover(program)]
     assert [(o.test.name, o.status, o.failures) for o in outcomes if o.status != "passed"] == []
-    assert {o.test.name for o in outcomes} == {
-        "TestAnalogInScalesCountsToTheRange", "TestAnalogInFaultsBelowTheMarginAndAtTheTopCode",
-        "TestAnalogOutScalesAndClamps", "TestRateLimiterRampsAtItsRateAndStopsOnTarget",
-        "TestRateLimiterHoldsWithANegativeRate", "TestTensionPIProportionalAndIntegralSteps",
-        "TestTensionPIAntiWindupLeavesTheLimitAtOnce", "TestTensionPIManualTransferIsBumpless",
-        "TestTensionPITrackAndTheDecelerationStep"}
+    marked_test = re.compile(r"\{attribute 'test'\}\s*(?:\{[^}]*\}\s*)*FUNCTION_BLOCK\s+(\w+)")
+    marked = set()
+    for path in (WINDER / "tests").glob("*.st"):
+        marked |= set(marked_test.findall(path.read_text(encoding="utf-8")))
+    assert {o.test.name for o in outcomes} == marked
+    assert {"TestAnalogInScalesCountsToTheRange", "TestAnalogInFaultsBelowTheMarginAndAtTheTopCode",
+            "TestAnalogOutScalesAndClamps", "TestRateLimiterRampsAtItsRateAndStopsOnTarget",
+            "TestRateLimiterHoldsWithANegativeRate", "TestTensionPIProportionalAndIntegralSteps",
+            "TestTensionPIAntiWindupLeavesTheLimitAtOnce",
+            "TestTensionPIManualTransferIsBumpless"} <= marked
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
-def test_each_shipped_scenario_passes(path, tmp_path):
-    result = run_scenario(path, trace_dir=tmp_path)
-    assert result.passed, "\n".join(map(str, result.failures))
-    assert result.failures == [] and result.trace_path is None
+def test_each_shipped_scenario_passes(path, shipped_results):
+    passed, failures, trace_path, duration_s = shipped_results[path]
+    assert passed, "\n".join(failures)
+    assert failures == [] and trace_path is None
     scenario = load_scenario(path)
     # the time of the last sample: the end of the run, within one sample period
-    assert result.duration_s == pytest.approx(scenario.duration_ns / 1e9,
-                                              abs=(scenario.sample_ns or 10_000_000) / 1e9)
+    assert duration_s == pytest.approx(scenario.duration_ns / 1e9,
+                                       abs=(scenario.sample_ns or 10_000_000) / 1e9)
+
+
+def _run_shipped(path: Path, trace_dir: Path) -> tuple[bool, list[str], object, float]:
+    """One shipped scenario's outcome, as plain data a worker process can send back."""
+    result = run_scenario(path, trace_dir=trace_dir)
+    return result.passed, list(map(str, result.failures)), result.trace_path, result.duration_s
+
+
+@pytest.fixture(scope="module")
+def shipped_results(tmp_path_factory) -> dict[Path, tuple]:
+    """Every shipped scenario run once, two at a time in worker processes: they are the
+    suite's longest runs (about 100 s of CPU), and the rest of the suite runs on one
+    core."""
+    from concurrent.futures import ProcessPoolExecutor
+    import multiprocessing
+
+    trace_dir = tmp_path_factory.mktemp("shipped")
+    workers = min(2, os.cpu_count() or 1)
+    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+        futures = {path: pool.submit(_run_shipped, path, trace_dir) for path in SHIPPED}
+        return {path: future.result() for path, future in futures.items()}
 
 
 VIOLATED = """
 [scenario]
 name = "everything wrong"
 duration = "T#5s"
-# the E-stop circuit is never made healthy: the regulator holds the full brake
+# the E-stop circuit is never made healthy: the line stays in its power-up E-stop at
+# standstill, where the brake ramps from 0 V to its 2 V hold at 1 V/s
 
 [[expect]]
 kind = "within"
 signal = "plant.V"
 low = 0.0
-high = 5.0
-from = "T#1s"
+high = 1.5
+from = "T#3s"
 
 [[expect]]
 kind = "never"
 signal = "eng.%QW0"
-high = 9.0
+high = 1.9
+from = "T#2500ms"
 
 [[expect]]
 kind = "settles"
@@ -96,13 +128,19 @@ low = 1.0
 [[expect]]
 kind = "max_step"
 signal = "plant.V"
-limit = 1.0
+limit = 0.04
 
 [[expect]]
 kind = "max_scan_time"
 task = "Control"
 limit = "T#1ms"
 """
+# The standstill hold of the E/P (hmi.st: parStandstillVoltage 2 V, parHoldRampRate 1 V/s)
+# through the D/A (stplc.toml: 0..10 V in 0..32767 counts): the Control task (50 ms)
+# moves it 0.05 V a scan, and it holds 2 V from 2 s on.
+DA_V = 10.0 / 32767
+HOLD_V = round(2.0 / DA_V) * DA_V
+FIRST_STEP_V = round(0.05 / DA_V) * DA_V
 
 
 def _checked(samples: list[float], **expectation):
@@ -192,7 +230,8 @@ def test_columns_of_one_instance_read_together_give_what_each_read_alone_gives(
 name = "mixed columns"
 duration = "T#3s"
 record = ["GLOBALS.hmiTension", "plant.t1", "Regulator.control.tensionPI.out",
-          "GLOBALS.hmiMachineState", "eng.%IW0", "Regulator.aiTensionRaw", "GLOBALS.gDriveEnable"]
+          "GLOBALS.hmiMachineState", "eng.%IW0", "Regulator.aiTensionRaw",
+          "GLOBALS.hmiParameterAlarm"]
 
 [[action]]
 at = "T#0s"
@@ -209,7 +248,7 @@ kind = "no_fault"
     # GLOBALS' three (and the project's traced hmiEPVoltage), plant.t1, Regulator's two,
     # eng.%IW0, then the rest of the project's [trace] signals, each once.
     assert [names for _, names in scenario._column_groups(columns)] == [
-        ["GLOBALS.hmiTension", "GLOBALS.hmiMachineState", "GLOBALS.gDriveEnable",
+        ["GLOBALS.hmiTension", "GLOBALS.hmiMachineState", "GLOBALS.hmiParameterAlarm",
          "GLOBALS.hmiEPVoltage"], ["plant.t1"],
         ["Regulator.control.tensionPI.out", "Regulator.aiTensionRaw"], ["eng.%IW0"],
         ["plant.p"], ["plant.v1"], ["plant.n"], ["plant.v2"], ["plant.v2ref"], ["plant.V"],
@@ -224,7 +263,11 @@ kind = "no_fault"
     for name in together.samples:     # (eng.%QW0 is NaN before the first write)
         np.testing.assert_array_equal(together.samples[name], alone.samples[name])
     assert together.times == alone.times
-    assert set(together.samples["GLOBALS.gDriveEnable"]) == {1.0}   # a BOOL, as a float
+    # A BOOL, as a float: the parameter alarm MachineControl raises in its first scan
+    # (hmi.st: parSignature is 0 until commissioned, "the parameters are at their
+    # defaults"), held until acknowledged.
+    alarm = together.samples["GLOBALS.hmiParameterAlarm"]
+    assert set(alarm[1:]) == {1.0} and alarm[0] in (0.0, 1.0)
 
 
 def test_every_violated_expectation_is_reported_with_its_time_and_value(tmp_path):
@@ -234,22 +277,24 @@ def test_every_violated_expectation_is_reported_with_its_time_and_value(tmp_path
     assert not result.passed and len(result.failures) == 6
     by_kind = {f.expectation.split()[0]: f for f in result.failures}
     within = by_kind["within"]
-    assert (within.time_s, within.value) == (1.0, 10.0)
-    assert str(within).startswith("within plant.V [0, 5] from 1s to 5s: at t = 1.00 s "
-                                  "the value was 10")
+    assert within.time_s == 3.0 and within.value == pytest.approx(HOLD_V, abs=1e-9)
+    assert str(within).startswith("within plant.V [0, 1.5] from 3s to 5s: at t = 3.00 s "
+                                  f"the value was {HOLD_V:g}")
     never = by_kind["never"]
-    assert never.time_s == pytest.approx(0.01) and never.value == pytest.approx(10.0)
-    assert "never eng.%QW0 <= 9" in str(never)
+    assert never.time_s == 2.5 and never.value == pytest.approx(HOLD_V, abs=1e-9)
+    assert "never eng.%QW0 <= 1.9" in str(never)
     settles = by_kind["settles"]
     assert settles.time_s == 2.0 and settles.value == 4       # EStop, 2 s = after + within
     assert "GLOBALS.hmiMachineState = Running" in str(settles)
     eventually = by_kind["eventually"]
     assert eventually.value < 1.0 and "never reached the band" in str(eventually)
+    # The first scan's 0.05 V, seen from the interrupt after the scan that wrote it
     step = by_kind["max_step"]
-    assert step.time_s == pytest.approx(0.01) and step.value == 10.0
-    assert "a step of 10 from 0" in str(step)
+    assert round(step.time_s, 2) in (0.01, 0.02) and step.value == pytest.approx(FIRST_STEP_V)
+    assert f"a step of {FIRST_STEP_V:g} from 0" in str(step)
     scan = by_kind["max_scan_time"]
-    assert scan.time_s == 0.0 and 0.001 < scan.value < 0.05
+    # the first scan, reported by the sample after it ended (about 12 ms modelled)
+    assert scan.time_s in (0.0, 0.01) and 0.001 < scan.value < 0.05
     assert "max_scan_time Control <= 1ms" in str(scan)
     # The recorded signals of the failed run, as CSV.
     assert result.trace_path == tmp_path / "out" / "s.csv"

@@ -5,9 +5,11 @@ bad scenarios stopped before anything runs."""
 from __future__ import annotations
 
 import csv
+import math
 import re
 import subprocess
 import sys
+import tomllib
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -108,16 +110,20 @@ set = { "%IX8.0" = true }
 [[action]]                 # the E/P valve loses its supply: no pressure for any voltage
 at = "T#2s"
 parameters = { K_EP = 0.0 }
-[[expect]]                 # the power-up E-stop's full brake: p rises towards K_EP * 10 V
+[[expect]]                 # the standstill hold: the brake ramps to 2 V, p towards K_EP * 2 V
 kind = "never"
 signal = "plant.p"
 low = 0.0
 [[expect]]                 # ... and, without supply, decays with tau_EP from 2 s
 kind = "eventually"
 signal = "plant.p"
-high = FULL
+high = HELD
 from = "T#2s"
-""".replace("FULL", repr(0.1 * load_params().K_EP * 10.0)), encoding="utf-8")
+""".replace("HELD", repr(0.1 * load_params().K_EP * 2.0)), encoding="utf-8")
+    # With the supply, p stays above a tenth of its hold from 2 s on: V ramps at 1 V/s from
+    # 0 V, and through the E/P's lag p(2 s) = K_EP·(2 − τ·(1 − e^(−2/τ))) = 0.54·K_EP at
+    # τ = 3 s, rising towards 2·K_EP. Without it, p(2 s)·e^(−(t − 2 s)/τ) falls below
+    # 0.2·K_EP about 3 s later.
     result = run_scenario(path, project_dir=WINDER)
     assert result.passed, [str(f) for f in result.failures]
     unchanged = path.read_text().replace("parameters = { K_EP = 0.0 }", "plant = { n = 0.0 }")
@@ -136,6 +142,9 @@ def project_copy(tmp_path) -> Path:
     return copy_winder_without_scenarios(tmp_path / "winder")
 
 
+# Without actions the line stays in its power-up E-stop at standstill, where the brake
+# ramps from 0 V to its 2 V hold at 1 V/s (hmi.st), 0.05 V a 50 ms scan: at 1 s the plant
+# has the 20 scans' 1 V (3277 counts of the D/A's 0..32767 for 0..10 V).
 VIOLATED = """
 [scenario]
 name = "violated on purpose"
@@ -144,13 +153,14 @@ duration = "T#2s"
 kind = "within"
 signal = "plant.V"
 low = 0.0
-high = 5.0
+high = 0.5
 from = "T#1s"
 [[expect]]
 kind = "eventually"
 signal = "plant.v2"
 low = 20.0
 """
+VOLTS_AT_1S = round(1.0 / 10.0 * 32767) * 10.0 / 32767
 
 
 def test_cli_reports_failing_scenarios_and_writes_junit(project_copy, tmp_path, stplc_here):
@@ -163,8 +173,8 @@ def test_cli_reports_failing_scenarios_and_writes_junit(project_copy, tmp_path, 
     assert lines[-1] == "0 passed, 1 failed"
     assert lines[0].startswith("FAIL  ") and "violated.toml::violated on purpose" in lines[0]
     assert "trace saved to" in lines[0] and (tmp_path / "artifacts" / "violated.csv").exists()
-    assert any("within plant.V [0, 5] from 1s to 2s: at t = 1.00 s the value was 10" in line
-               for line in lines)
+    assert any(f"within plant.V [0, 0.5] from 1s to 2s: at t = 1.00 s the value was "
+               f"{VOLTS_AT_1S:g}" in line for line in lines)
     case = ET.parse(junit).getroot().find("testsuite/testcase")
     assert case.get("name") == "violated on purpose"
     assert case.find("failure").text.count("\n") == 1          # both expectations listed
@@ -182,6 +192,9 @@ def test_cli_stops_on_a_bad_scenario_before_running_any(project_copy, stplc_here
     assert "Traceback" not in done.stderr
 
 
+# At standstill, E-stop or not, the regulator ramps the brake from the power-up's 0 V to
+# its 2 V hold at 1 V/s (hmi.st), 0.05 V a 50 ms scan: the program's output is 0.2 V by
+# 200 ms (the scan at 150 ms), 1 V by 1 s, 2 V from 2 s.
 FAULTS = """
 [scenario]
 duration = "T#3s"
@@ -191,23 +204,21 @@ set = { "%IX8.0" = true }
 [[action]]                 # a slow link to the E/P: 1 s
 at = "T#200ms"
 channel = { "%QW0" = { delay = "T#1s" } }
-[[action]]                 # E-stop released: the regulator ramps the brake down at 1 V/s
-at = "T#500ms"
-set = { "%IX8.2" = true }
 [[action]]                 # the D/A module dies: the E/P gets 0 V
 at = "T#2s"
 channel = { "%QW0" = { lost = "zero" } }
-[[expect]]                 # the plant still sees the full brake a second after the release
+[[expect]]                 # the plant still sees the 0.2 V of the link's start a second later
 kind = "within"
 signal = "plant.V"
-equals = 10.0
+low = 0.15
+high = 0.25
 from = "T#200ms"
-to = "T#1400ms"
-[[expect]]                 # ... while the program's output already ramps down
+to = "T#1200ms"
+[[expect]]                 # ... while the program's output already ramps on
 kind = "eventually"
 signal = "eng.%QW0"
-high = 9.5
-to = "T#1400ms"
+low = 1.0
+to = "T#1200ms"
 [[expect]]
 kind = "within"
 signal = "plant.V"
@@ -231,13 +242,13 @@ def test_channel_faults_delay_and_lost_output(tmp_path):
     path.write_text(FAULTS.replace('channel = { "%QW0" = { delay = "T#1s" } }',
                                    'channel = { "%QW0" = { delay = "T#0s" } }'))
     undelayed = [f.expectation for f in run_scenario(path, project_dir=WINDER).failures]
-    assert undelayed[0].startswith("within plant.V = 10")
+    assert undelayed[0].startswith("within plant.V [0.15, 0.25]")
 
 
 def test_a_delayed_input_link_applied_during_the_run(tmp_path):
     """A delay put on an A/D channel's link while the machine runs (the channel is
     replaced by a wrapper then): from then on the sensor reads what the plant was half a
-    second earlier. On the paper's motor-like brake, whose power-up E-stop pressure moves
+    second earlier. On the paper's motor-like brake, whose standstill hold pressure moves
     the resting roll and so the tension (the project's friction brake keeps it at 0 N)."""
     path = tmp_path / "slow_sensor.toml"
     path.write_text("""
@@ -257,8 +268,18 @@ kind = "no_fault"
     result = run_scenario(path, project_dir=WINDER)
     assert result.passed, [str(f) for f in result.failures]
     times, reading, tension = result.times, result.samples["eng.%IW0"], result.samples["plant.t1"]
+    # The load cell's card filters its input (stplc.toml: `filter`, a first-order lag run
+    # at every plant step, exact for a value held over the step, starting settled): what
+    # the card converts is the plant's tension through that filter (docs/plant.md).
+    channel = next(c for c in tomllib.loads((WINDER / "stplc.toml").read_text())
+                   ["analog_inputs"] if c["address"] == "%IW0")
+    alpha = -math.expm1(-0.01 / channel["filter"]) if channel.get("filter") else 1.0
+    filtered, y = [], tension[0]
+    for u in tension:
+        y += alpha * (u - y)
+        filtered.append(y)
     late = {round(t, 2): x for t, x in zip(times, reading)}
-    then = {round(t, 2): x for t, x in zip(times, tension)}
+    then = {round(t, 2): x for t, x in zip(times, filtered)}
     step = 2000.0 / 32767                                           # one count of the A/D
     assert all(abs(late[t] - then[t]) <= step for t in then if t < 1.0)
     assert max(abs(then[t] - then[round(t - 0.5, 2)]) for t in then if t >= 1.6) > 10 * step
@@ -343,22 +364,26 @@ from = "T#1s"
 
 def test_stplc_run_of_the_winder_runs_its_default_scenario(tmp_path):
     trace = tmp_path / "run.csv"
+    default = WINDER / "scenarios" / "production_run.toml"
+    duration = prepare_scenario(default, project_dir=WINDER)[0].duration_ns // 1_000_000_000
     done = stplc("run", "programs/winder", "--trace", str(trace))
     assert done.returncode == 0, done.stderr
     lines = done.stderr.splitlines()
     assert lines[-1] == ("scenario 'production run: accelerate, steady state, normal stop' "
-                         "(programs/winder/scenarios/production_run.toml): passed, 200 s of "
-                         "virtual time")       # last, after the task statistics
+                         "(programs/winder/scenarios/production_run.toml): passed, "
+                         f"{duration} s of virtual time")       # last, after the task statistics
     table = lines.index("task statistics (modelled times in µs)")
     assert [line.split()[0] for line in lines[table + 2:table + 5]] == \
         ["Interrupt", "Control", "MainTask"]
     assert lines[table + 5].startswith("last min max mean p99")      # the legend
     from st_runtime.trace import read_trace
     columns = read_trace(str(trace))
-    assert columns["time"][-1] == pytest.approx(200.0, abs=0.011)
-    top_speed = [v for t, v in zip(columns["time"], columns["plant.v2"]) if 100 <= t <= 130]
-    assert min(top_speed) > 24.9                     # the scenario's actions ran: run ...
-    assert abs(columns["plant.v2"][-1]) < 0.7        # ... and stop
+    assert columns["time"][-1] == pytest.approx(duration, abs=0.011)
+    # The scenario's actions ran: run at 10 s, at top speed from about 116 s (its header),
+    # stop at 170 s, at standstill from about 244 s.
+    top_speed = [v for t, v in zip(columns["time"], columns["plant.v2"]) if 125 <= t <= 170]
+    assert min(top_speed) > 24.9
+    assert abs(columns["plant.v2"][-1]) < 0.1       # below the regulator's ZERO_SPEED
 
 
 def test_a_failing_default_scenario_fails_the_run(project_copy, stplc_here):
@@ -368,7 +393,8 @@ def test_a_failing_default_scenario_fails_the_run(project_copy, stplc_here):
         "[project]\n", '[project]\nscenario = "scenarios/violated.toml"\n'))
     done = stplc_here("run", str(project_copy))
     assert done.returncode == 1
-    assert "within plant.V [0, 5] from 1s to 2s: at t = 1.00 s the value was 10" in done.stderr
+    assert (f"within plant.V [0, 0.5] from 1s to 2s: at t = 1.00 s the value was "
+            f"{VOLTS_AT_1S:g}") in done.stderr
     assert "scenario 'violated on purpose'" in done.stderr and "failed (2 expectations)" in done.stderr
 
 
@@ -376,82 +402,62 @@ def test_a_failing_default_scenario_fails_the_run(project_copy, stplc_here):
 # was recorded by the implementation (`stplc test ... --update-golden`): a change detector.
 # What it holds is checked here against sources of its own: the scenario's actions (E-stop
 # circuit closed at 0.5 s, run at 10 s), the regulator's settings (hmi.st: the standstill
-# voltage 2 V reached at 1 V/s; the full brake 10 V in E-stop; the Control task's 50 ms),
-# the D/A's resolution (stplc.toml: 0..10 V in 0..32767 counts), the S-curve's limits
-# (stplc.toml [speed_reference] run_limits) and the plant's equation (9) with its
-# parameters (plant/winder_params.toml).
+# voltage 2 V reached at 1 V/s from the power-up's 0 V; the Control task's 50 ms), the
+# D/A's resolution (stplc.toml: 0..10 V in 0..32767 counts), the line ramp's limit from
+# the roll's inertia (roll.st's rule: the inertia gives at most 90 % of the setpoint, with
+# the roll's geometry of plant/winder_params.toml) and the plant's equation (9).
 START_GOLDEN = WINDER / "scenarios" / "golden" / "start_regression.csv"
-ESTOP_VOLTAGE, STANDSTILL_VOLTAGE, HOLD_RAMP_V_PER_S = 10.0, 2.0, 1.0
-CONTROL_PERIOD_S, RELEASE_S, RUN_S, SETPOINT_N = 0.05, 0.5, 10.0, 800.0
+STANDSTILL_VOLTAGE, HOLD_RAMP_V_PER_S = 2.0, 1.0
+CONTROL_PERIOD_S, RUN_S, SETPOINT_N = 0.05, 10.0, 800.0
 DA_COUNT_V = 10.0 / 32767
 
 
-def s_curve_speed(elapsed: float, a_max: float, j_max: float) -> float:
-    """The S-curve speed reference `elapsed` s after a start from rest, while it is still
-    below its target: jerk-limited to a_max, then at a_max."""
-    if elapsed <= 0.0:
-        return 0.0
-    ramp = a_max / j_max
-    if elapsed <= ramp:
-        return j_max * elapsed ** 2 / 2
-    return a_max * ramp / 2 + a_max * (elapsed - ramp)
+def roll_inertia(radius: float) -> float:
+    """J = J_core + π/2·ρ·w·(R⁴ − R_core⁴) for the fine-paper roll of winder_params.toml
+    (ρ 800 kg/m³, w 2.5 m, R_core 0.3 m, J_core 264 kg·m²)."""
+    import math
+    return 264.0 + math.pi / 2 * 800.0 * 2.5 * (radius ** 4 - 0.3 ** 4)
 
 
 def test_the_start_up_golden_trace_is_what_the_machine_must_do():
-    import math
-    import tomllib
-
     times, columns = read_golden(START_GOLDEN)
-    tension, volts, speed = columns["plant.t1"], columns["plant.V"], columns["plant.v2"]
+    tension, volts, speed, pressure = (columns[k] for k in ("plant.t1", "plant.V", "plant.v2",
+                                                            "plant.p"))
     # 30 s sampled every 100 ms, each sample stamped with the plant step (10 ms) before it
     assert times == pytest.approx([0.09 + 0.1 * k for k in range(300)], abs=1e-9)
-    run_limits = tomllib.loads((WINDER / "stplc.toml").read_text())["speed_reference"][
-        "run_limits"]
     prm = load_params()
-    assert all(0.0 <= v <= ESTOP_VOLTAGE for v in volts)
+    assert all(0.0 <= v <= 10.0 for v in volts)
     assert all(t1 >= 0.0 for t1 in tension) and all(v2 >= 0.0 for v2 in speed)
+    # The line may accelerate at most so fast that the roll's inertia alone gives 90 % of
+    # the setpoint: the full roll's (R 1.2 m) until the radius is measured, the
+    # operating point's (R1 0.9 m) after.
+    full_roll = 0.9 * SETPOINT_N * 1.2 ** 2 / roll_inertia(1.2)
+    mid_roll = 0.9 * SETPOINT_N * prm.R1 ** 2 / roll_inertia(prm.R1)
+    assert mid_roll == pytest.approx(0.2536, abs=1e-3) and full_roll == pytest.approx(0.1535, abs=1e-3)
     for t, t1, v, v2 in zip(times, tension, volts, speed):
         if t < RUN_S:
-            # No run command: the windup's reference is 0 and the friction brake holds the
-            # roll, so nothing moves and the web carries nothing.
+            # No run command: nothing moves and the web carries nothing; the brake ramps
+            # from the power-up's 0 V to the standstill voltage, 50 ms a scan at 1 V/s.
             assert (t1, v2) == (0.0, 0.0), t
-        if t < RELEASE_S:
-            assert v == ESTOP_VOLTAGE, t           # the power-up E-stop's full brake
-        elif t < RUN_S:
-            # Released at the Control scan at 0.5 s: each scan from then on takes 50 ms at
-            # 1 V/s off the brake, down to the standstill voltage, as the D/A resolves it.
-            scans = int(round((t - RELEASE_S) * 1000)) // int(CONTROL_PERIOD_S * 1000) + 1
-            ramp = ESTOP_VOLTAGE - HOLD_RAMP_V_PER_S * CONTROL_PERIOD_S * scans
-            assert abs(v - max(STANDSTILL_VOLTAGE, ramp)) <= DA_COUNT_V, t
+            scans = int(round(t * 1000)) // int(CONTROL_PERIOD_S * 1000) + 1
+            ramp = HOLD_RAMP_V_PER_S * CONTROL_PERIOD_S * scans
+            assert abs(v - min(STANDSTILL_VOLTAGE, ramp)) <= DA_COUNT_V, t
         else:
-            # The drive follows the S-curve started at the run command, held back by the
-            # web: never ahead of it.
-            assert v2 <= s_curve_speed(t - RUN_S, run_limits["a_max"], run_limits["j_max"]), t
-            if v2 < 0.15:         # the regulator starts above 0.2 m/s: until then, the hold
-                assert abs(v - STANDSTILL_VOLTAGE) <= DA_COUNT_V, t
-            if t >= 15.0:
-                # Far above its setpoint the tension has the PI's output at its lower
-                # limit: the brake fully open, the unwind's inertia alone making tension.
-                assert t1 > SETPOINT_N + 600.0 and v == 0.0, t
-    late = [i for i, t in enumerate(times) if t >= 15.0]
-    # The speed loop closes its lag on the reference, and in [25, 30] s accelerates at
-    # the S-curve's a_max (a little more while the lag closes).
-    lag = [s_curve_speed(times[i] - RUN_S, run_limits["a_max"], run_limits["j_max"])
-           - speed[i] for i in late]
-    assert all(b <= a for a, b in zip(lag, lag[1:]))
+            # The windup follows the line ramp, never faster than the mid-roll limit.
+            assert v2 <= mid_roll * (t - RUN_S), t
+            if t >= 20.0:         # the tension built up: held near the setpoint
+                assert 0.95 * SETPOINT_N <= t1 <= 1.4 * SETPOINT_N, t
     i25, i30 = times.index(next(t for t in times if t >= 25.0)), len(times) - 1
     mean_accel = (speed[i30] - speed[i25]) / (times[i30] - times[i25])
-    assert run_limits["a_max"] <= mean_accel <= 1.1 * run_limits["a_max"], mean_accel
-    # Equation (9) with the brake open: R1·t1 = J1·dω1/dt·R1 + B1·ω1 + brake torque, so
-    # t1 = (J1·a1 + B1·v1)/R1² + K_TB·p/R1, the unwind running slower than the windup by
-    # the web's strain (v1 = v2·(1 − t1/EA), from (10) at steady state). The brake
-    # pressure left decays with τ_EP from at most K_EP·10 V since V last was above 0.
-    opened = max(t for t, v in zip(times, volts) if v > 0.0)
-    for i in (i for i in late if times[i] >= 25.0 and i + 5 < len(times)):
-        t, t1, v2 = times[i], tension[i], speed[i]
+    assert 0.9 * full_roll <= mean_accel <= 1.02 * mid_roll, mean_accel
+    # Equation (9) with the friction brake slipping: R1·t1 = J1·dω1/dt·R1 + B1·ω1 +
+    # K_TB·p, i.e. t1 = (J1·a1 + B1·v1)/R1² + K_TB·p/R1, the unwind running slower than
+    # the windup by the web's strain (v1 = v2·(1 − t1/EA), from (10) at steady state).
+    for i in range(len(times)):
+        if times[i] < 20.0 or i + 5 >= len(times):
+            continue
+        t1, v2 = tension[i], speed[i]
         strain = 1.0 - t1 / prm.EA
         a1 = (speed[i + 5] - speed[i - 5]) / (times[i + 5] - times[i - 5]) * strain
-        inertia = (prm.J1 * a1 + prm.B1 * v2 * strain) / prm.R1 ** 2
-        pressure = prm.K_EP * ESTOP_VOLTAGE * math.exp(-(t - opened) / prm.tau_EP)
-        slack = 0.003 * inertia               # the finite difference's error
-        assert inertia - slack <= t1 <= inertia + prm.K_TB * pressure / prm.R1 + slack, t
+        expected = (prm.J1 * a1 + prm.B1 * v2 * strain) / prm.R1 ** 2 + prm.K_TB * pressure[i] / prm.R1
+        assert abs(t1 - expected) <= 0.03 * expected, times[i]

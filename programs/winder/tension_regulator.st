@@ -399,6 +399,7 @@ VAR_TEMP
 END_VAR
 VAR CONSTANT
     ZERO_SPEED        : REAL := 0.1;    (* m/s, below this the web is at standstill *)
+    ON_TARGET         : REAL := 0.01;   (* m/s, the ramp this close to its target runs *)
     WEB_LOSS_TENSION  : REAL := 100.0;  (* N, the web carries no tension below this *)
     THREADING_SPEED   : REAL := 0.5;    (* m/s, below this a lost tension is no trip *)
     BRAKE_CLOSE_SPEED : REAL := 0.01;   (* m/s, the windup's holding brake closes below *)
@@ -407,8 +408,8 @@ VAR CONSTANT
     TENSION_TRIP      : REAL := 1800.0; (* N, over-tension trip limit *)
     PRESSURE_BAND     : REAL := 100.0;  (* kPa, measured against the E/P model *)
     HOLD_PRESSURE_BAND : REAL := 15.0;  (* kPa, the hold has arrived within this *)
-    SPEED_BAND_MIN    : REAL := 1.0;    (* m/s, windup speed against its reference *)
-    SPEED_BAND_SHARE  : REAL := 0.1;
+    SPEED_BAND_MIN    : REAL := 0.5;    (* m/s, windup speed against its reference *)
+    SPEED_BAND_SHARE  : REAL := 0.03;
     E_STOP_TIME_LIMIT : TIME := T#150s; (* the drive's quick stop after this *)
     FULL_BRAKE        : REAL := 10.0;   (* V *)
 END_VAR
@@ -582,9 +583,10 @@ END_VAR
         machineState := E_MachineState.EStop;
     ELSIF standstill AND lineRamp.speed = 0.0 THEN
         machineState := E_MachineState.Stopped;
-    ELSIF stopKind <> E_StopKind.None OR target < lineRamp.speed OR lineRamp.speed = 0.0 THEN
+    ELSIF stopKind <> E_StopKind.None OR target < lineRamp.speed - ON_TARGET
+          OR lineRamp.speed = 0.0 THEN
         machineState := E_MachineState.Decelerating;
-    ELSIF target > lineRamp.speed THEN
+    ELSIF target > lineRamp.speed + ON_TARGET THEN
         machineState := E_MachineState.Accelerating;
     ELSE
         machineState := E_MachineState.Running;
@@ -719,6 +721,7 @@ VAR
     doWindupBrake   AT %QX8.3 : BOOL;  (* windup holding brake; TRUE releases it *)
     inputs          : ST_WinderInputs;
     control         : FB_TensionControl;
+    cycleTime       : TIME;            (* this task's period, read at the first scan *)
 END_VAR
     inputs.nTension := aiTensionRaw;
     inputs.wTensionStatus := aiTensionStatus;
@@ -728,8 +731,10 @@ END_VAR
     inputs.nSpeedRef := aiSpeedRefRaw;
     inputs.nUnwindCount := aiUnwindCount;
     inputs.bEStopOk := diEStopOk;
-    control(inputs := inputs, settings := gSettings, params := gParams,
-            sampleTime := F_TaskCycleTime());
+    IF cycleTime = T#0s THEN
+        cycleTime := F_TaskCycleTime();
+    END_IF
+    control(inputs := inputs, settings := gSettings, params := gParams, sampleTime := cycleTime);
     aqEPVoltage := control.outputs.nEPVoltage;
     aqSpeedSetpoint := control.outputs.nSpeedSetpoint;
     doDriveRun := control.outputs.bDriveRun;

@@ -18,12 +18,14 @@ _floor = math.floor    # bound once: every A/D converts at every plant step
 
 
 class NotANumber(ValueError):
-    """An A/D converter given NaN, which it has no reading for (the plant diverged);
-    `where` names the channel and its signal."""
+    """An input channel given a value it has no reading for (the plant diverged): an A/D
+    converter NaN, an encoder an infinite position; `where` names the channel and its
+    signal, `value` what it was given."""
 
-    def __init__(self, where: str):
-        super().__init__(f"{where}: cannot convert: the engineering value is NaN")
+    def __init__(self, where: str, value: str = "NaN"):
+        super().__init__(f"{where}: cannot convert: the engineering value is {value}")
         self.where = where
+        self.value = value
 
 
 class AnalogInput(Channel):

@@ -6,6 +6,7 @@ import math
 from typing import Optional
 
 from ..runtime.image import FieldImage
+from .adc import NotANumber
 from .channel import Channel, PlantValues, as_finite, as_int, check_dt, integer_type
 
 
@@ -80,5 +81,5 @@ class Encoder(Channel):
     def _count(self, position: float) -> int:
         counts = position * self.counts_per_unit
         if not math.isfinite(counts):
-            raise ValueError(f"{self.where}: the position {position!r} has no count")
+            raise NotANumber(self.where, repr(position))
         return math.floor(counts + 0.5)

@@ -14,13 +14,16 @@ the timers of scan k (1-based) see (k - 1) × interval.
 
 from __future__ import annotations
 
+import hashlib
 import operator
 import signal
 import sys
 import threading
 import time
 import traceback
+from collections import OrderedDict
 from functools import lru_cache, partial
+from pathlib import Path
 from types import CodeType
 from typing import Any, Callable, Iterable, Optional
 
@@ -691,7 +694,15 @@ def load(targets: Iterable[str], watchdog_s: Optional[float] = DEFAULT_WATCHDOG_
     suites on stplc's TcUnit even where the project carries TcUnit's source; `target` the
     memory layout (`[project] target`: "x64" by default, "x86" or "arm32" for a 32-bit
     PLC: 4-byte pointers; ValueError for another name)."""
-    result = load_program(list(targets), defines, strict=strict, stubs=stubs,
+    targets = list(targets)
+    profile = profile or PROFILES["default"]
+    key = repr((targets, _contents(targets + list(stubs or {})), defines, strict, stubs,
+                list(libraries), builtin_tcunit, target, timing, profile))
+    if key in _BUILDS:
+        _BUILDS.move_to_end(key)
+        result, module, timing = _BUILDS[key]
+        return _program(result, module, watchdog_s, profile, timing)
+    result = load_program(targets, defines, strict=strict, stubs=stubs,
                           libraries=libraries, builtin_tcunit=builtin_tcunit, target=target)
     if result.program is None:
         raise LoadError(result)
@@ -699,7 +710,6 @@ def load(targets: Iterable[str], watchdog_s: Optional[float] = DEFAULT_WATCHDOG_
         # The task model where a CONFIGURATION declares tasks; plain scans otherwise.
         tasks = "virtual" if timing == "auto" else "wall"
         timing = tasks if result.program.scope.configurations else None
-    profile = profile or PROFILES["default"]
     quiet = unpreemptible_pous(result.program) if timing is not None else frozenset()
     try:
         with deep_recursion():
@@ -718,6 +728,41 @@ def load(targets: Iterable[str], watchdog_s: Optional[float] = DEFAULT_WATCHDOG_
         where = spans[-1] if spans else next(iter(result.program.units)).items[0].span
         result.diagnostics.append(error("E090", where, generated_code_limit(exc)))
         raise LoadError(result) from None
+    program = _program(result, module, watchdog_s, profile, timing)
+    _BUILDS[key] = (result, module, timing)      # kept once its instances could be made
+    if len(_BUILDS) > _BUILDS_KEPT:
+        _BUILDS.popitem(last=False)
+    return program
+
+
+# The builds of this process, newest last: the same sources (by content) and options
+# build the same checked program and generated module, and a scenario runner, a test
+# suite or a sweep loads one project many times; a build costs a second or more for a
+# project of the winder's size, its instances a few milliseconds.
+_BUILDS: "OrderedDict[str, tuple[LoadResult, ModuleCode, Optional[str]]]" = OrderedDict()
+_BUILDS_KEPT = 8
+
+
+def _contents(paths: Iterable[str]) -> str:
+    """A digest of what the files named, and every file under the folders named, hold
+    now (their paths and bytes; a path that is neither is named as missing)."""
+    digest = hashlib.blake2b(digest_size=16)
+    for name in paths:
+        path = Path(name)
+        files = sorted(f for f in path.rglob("*") if f.is_file()) if path.is_dir() else [path]
+        for file in files:
+            digest.update(str(file).encode() + b"\0")
+            try:
+                digest.update(file.read_bytes())
+            except OSError:
+                digest.update(b"\0missing\0")
+    return digest.hexdigest()
+
+
+def _program(result: LoadResult, module: ModuleCode, watchdog_s: Optional[float],
+             profile: CostProfile, timing: Optional[str]) -> Program:
+    """A fresh program (its own instances and memory) of a build; LoadError when its
+    instances cannot be made (initial values, FB_init)."""
     try:
         return Program(result.program, module, result.sources, watchdog_s, profile, timing)
     except PlcFault as fault:

@@ -65,8 +65,16 @@ Actions (one or more of these keys per `[[action]]`, applied in the order listed
 - `channel = { address = { faults } }`: I/O faults. `noise_std` (engineering units, an
   A/D channel: a noisy sensor; 0 removes it), `delay` (a duration, whole plant steps:
   a comm delay on any channel; "T#0s" removes it), `lost = "hold"` / `"zero"` (an
-  output module fails: the plant keeps the last value or gets 0; `false` restores it).
-  A stuck sensor is a `force` of its input.
+  output module fails: the plant keeps the last value or gets 0; `false` restores it),
+  `wire_break = true` / `false` (an analog input's loop cut: the card's 0 mA reading and
+  status bits), `card_fault = true` / `false` (the input module fails: its value freezes,
+  Error in its status word). A stuck sensor is a `force` of its input.
+- `plc = "stop"` / `"run"`: the PLC goes to STOP (no task runs; its outputs take their
+  fallbacks: digital outputs FALSE, each analog output its card's `fallback`) and
+  starts again with its variables as they were. `restart = "warm"`, `"cold"` or
+  `"origin"` (or `{ kind = "warm", off = "T#5s" }`, the PLC off for that time): warm
+  keeps RETAIN and PERSISTENT variables, cold only PERSISTENT, origin nothing. Applied
+  last in an action.
 
 An action at time `at` takes effect before the first sample step at or after `at`: the
 tasks due at that time see it.

@@ -57,6 +57,7 @@ VAR
     winder        : FB_WinderModel;  (* equations (8)-(12), RK4 *)
     inputs        : ST_WinderInputs; (* the sample being taken *)
     encoderPosition : LREAL;         (* counts of the unwind encoder, 0..65536 *)
+    unwindSpeedLast : LREAL;         (* rad/s, the unwind's speed at the previous step *)
     phase         : UINT;            (* interrupts since the last sample, 0..N-1 *)
     started       : BOOL;            (* the first interrupt has run *)
 END_VAR
@@ -75,7 +76,11 @@ END_VAR
               estop := NOT gSimOutputs.bDriveEnable, dt := REAL_TO_LREAL(TS));
         winder(V := DA_Value(gSimOutputs.nEPVoltage, EP_VOLTAGE_MAX),
                v2ref := LREAL_TO_REAL(drive.v), dt := TS);
-        encoderPosition := encoderPosition + REAL_TO_LREAL(winder.v1 / winder.R1 * TS) * COUNTS_PER_RAD;
+        (* The encoder channel's integration (st_runtime/io/encoder.py): the trapezoid
+           between the speeds of consecutive steps, then the count rounded to nearest. *)
+        encoderPosition := encoderPosition + 0.5 * (unwindSpeedLast + REAL_TO_LREAL(winder.v1 / winder.R1))
+                           * REAL_TO_LREAL(TS) * COUNTS_PER_RAD;
+        unwindSpeedLast := REAL_TO_LREAL(winder.v1 / winder.R1);
         IF encoderPosition >= 65536.0 THEN
             encoderPosition := encoderPosition - 65536.0;
         ELSIF encoderPosition < 0.0 THEN
@@ -89,7 +94,7 @@ END_VAR
         inputs.nSpeed := AD_Counts(winder.v2, SPEED_RANGE);
         inputs.nPressure := AD_Counts(winder.p, PRESSURE_RANGE_PA, PRESSURE_RAW_MAX);
         inputs.nSpeedRef := AD_Counts(LREAL_TO_REAL(drive.v), SPEED_RANGE);
-        inputs.nUnwindCount := DINT_TO_UINT(LREAL_TO_DINT(encoderPosition - 0.5));
+        inputs.nUnwindCount := DINT_TO_UINT(TRUNC(encoderPosition + 0.5));
         inputs.bEStopOk := diEStopOk;
         gSimInputs := inputs;
     END_IF
@@ -103,10 +108,14 @@ END_PROGRAM
 (* The regulator in its Control task, unchanged, on the simulated field. *)
 PROGRAM PaperControl
 VAR
-    control : FB_TensionControl;
+    control   : FB_TensionControl;
+    cycleTime : TIME;                (* this task's period, read at the first scan *)
 END_VAR
+    IF cycleTime = T#0s THEN
+        cycleTime := F_TaskCycleTime();
+    END_IF
     control(inputs := gSimInputs, settings := gSettings, params := gParams,
-            sampleTime := F_TaskCycleTime());
+            sampleTime := cycleTime);
     gSimOutputs := control.outputs;
     gStatus := control.status;
     F_ShowStatus(gStatus);
