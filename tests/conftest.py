@@ -137,3 +137,18 @@ def wait_until(condition, what: str, deadline_s: float = DEADLINE_S):
         if time.monotonic() > end:
             pytest.fail(f"{what}: not within {deadline_s:g} s")
         time.sleep(0.01)
+
+
+def channel_fault_scenario(path: Path, fault: str) -> Path:
+    """A one-second scenario at `path` whose one action is `channel = {fault}` at 0 s:
+    the form the tests of a channel fault's mistakes write."""
+    path.write_text(f"""
+[scenario]
+duration = "T#1s"
+[[action]]
+at = "T#0s"
+channel = {fault}
+[[expect]]
+kind = "no_fault"
+""", encoding="utf-8")
+    return path

@@ -18,6 +18,8 @@ from pathlib import Path
 
 import pytest
 
+from conftest import channel_fault_scenario
+
 from st_runtime.cli import main
 from st_runtime.io import AnalogInput
 from st_runtime.io.adc import NotANumber
@@ -386,16 +388,7 @@ def test_card_mistakes_in_the_project_are_located(project: Path, capsys, edit, m
     ('{ "%IW2" = { wire_break = true } }', "no channel at %IW2"),
 ])
 def test_fault_mistakes_in_a_scenario_are_located(project: Path, fault, message):
-    path = project / "bad.toml"
-    path.write_text(f"""
-[scenario]
-duration = "T#1s"
-[[action]]
-at = "T#0s"
-channel = {fault}
-[[expect]]
-kind = "no_fault"
-""", encoding="utf-8")
+    path = channel_fault_scenario(project / "bad.toml", fault)
     with pytest.raises(ScenarioError) as caught:
         prepare_scenario(path, project_dir=project)
     assert f"{path}: error: [[action]] #1" in str(caught.value)

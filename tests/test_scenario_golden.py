@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, copy_winder_without_scenarios
+from conftest import ROOT, channel_fault_scenario, copy_winder_without_scenarios
 from plant.winder import load_params
 from st_runtime.scenario import ScenarioError, prepare_scenario, read_golden, run_scenario
 
@@ -316,16 +316,7 @@ from = "T#800ms"
     ('{ "%QW0" = { lost = "maybe" } }', 'lost is "hold"'),
 ])
 def test_channel_fault_mistakes(tmp_path, fault, message):
-    path = tmp_path / "bad.toml"
-    path.write_text(f"""
-[scenario]
-duration = "T#1s"
-[[action]]
-at = "T#0s"
-channel = {fault}
-[[expect]]
-kind = "no_fault"
-""", encoding="utf-8")
+    path = channel_fault_scenario(tmp_path / "bad.toml", fault)
     with pytest.raises(ScenarioError, match=r"\[\[action\]\] #1.*" + re.escape(message)):
         prepare_scenario(path, project_dir=WINDER)
 

@@ -88,8 +88,8 @@ END_VAR
     IF engMax <= engMin THEN
         raw := rawMin;
     ELSE
-        (* Clamped first, so REAL_TO_INT cannot overflow; a NaN value fails both
-           comparisons of LIMIT's bounds and is written as the bottom of the range. *)
+        (* Clamped first, so REAL_TO_INT cannot overflow; a NaN fails the comparison
+           and is written as the bottom of the range. *)
         IF value >= engMin THEN
             clamped := MIN(value, engMax);
         ELSE

@@ -466,6 +466,8 @@ END_VAR
               filterTime := 0.5, sampleTime := sampleTime, reset := FALSE);
     lineSpeedLast := lineSpeed;
     standstill := lineSpeed < ZERO_SPEED AND unwindSurface < ZERO_SPEED;
+    (* The supervision below works on the state of the previous call; the state of this
+       call is decided after the stop kind, and `moving` again with it. *)
     moving := machineState = E_MachineState.Accelerating OR machineState = E_MachineState.Running
               OR machineState = E_MachineState.Decelerating;
 
