@@ -739,6 +739,8 @@ def load(targets: Iterable[str], watchdog_s: Optional[float] = DEFAULT_WATCHDOG_
 # build the same checked program and generated module, and a scenario runner, a test
 # suite or a sweep loads one project many times; a build costs a second or more for a
 # project of the winder's size, its instances a few milliseconds.
+# The key reads the files and folders `load` is given; a file a project reads from
+# elsewhere (a `.plcproj`'s reference outside its folder) is not part of it.
 _BUILDS: "OrderedDict[str, tuple[LoadResult, ModuleCode, Optional[str]]]" = OrderedDict()
 _BUILDS_KEPT = 8
 
