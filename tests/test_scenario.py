@@ -88,6 +88,9 @@ def shipped_results(tmp_path_factory) -> dict[Path, tuple]:
 
     trace_dir = tmp_path_factory.mktemp("shipped")
     workers = min(2, os.cpu_count() or 1)
+    if workers < 2 or "fork" not in multiprocessing.get_all_start_methods():
+        # one core, or a platform without fork (a worker could not import this module)
+        return {path: _run_shipped(path, trace_dir) for path in SHIPPED}
     with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
         futures = {path: pool.submit(_run_shipped, path, trace_dir) for path in SHIPPED}
         return {path: future.result() for path, future in futures.items()}
